@@ -2,6 +2,7 @@
    validation of one key = value. The table is the single source of docs/scene-keys.md's ranges;
    keep the two in step. Keys and values are case-sensitive. */
 #include "scenes/spec_keys.h"
+#include "util/mem.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -561,6 +562,21 @@ static int check_teeth(br_spec_loader *ld)
                             "teeth)", pre, z1, z1);
 }
 
+/* module_mm x gear teeth is the outer pitch diameter: the same (0, 5000] mm as that key */
+static int check_module_diameter(br_spec_loader *ld)
+{
+    char pre[BR_ERR_MAX], val[32];
+    const br_spec *s = &ld->spec;
+    int w = given(ld, BR_SEC_GEAR, "module_mm");
+    double de2 = s->gear.module_mm * s->gear.teeth;
+    if (!w || de2 <= 5000.0)
+        return 0;
+    snprintf(val, sizeof val, "%g", s->gear.module_mm);
+    where_prefix(ld, "module_mm", w, val, pre, sizeof pre);
+    return br_spec_fail(ld, "%s: expected module_mm x teeth (the outer pitch diameter, here %g x %d = %g mm) "
+                            "in (0, 5000] mm", pre, s->gear.module_mm, s->gear.teeth, de2);
+}
+
 static int check_offset(br_spec_loader *ld)
 {
     char pre[BR_ERR_MAX], val[32];
@@ -629,7 +645,7 @@ static void derive_flags(br_spec_loader *ld)
 int br_spec_finish(br_spec_loader *ld)
 {
     if (ld->rc || check_required(ld) || check_gear_size(ld) || check_angles(ld) ||
-        check_teeth(ld) || check_offset(ld) || check_bumps(ld))
+        check_teeth(ld) || check_module_diameter(ld) || check_offset(ld) || check_bumps(ld))
         return ld->rc;
     derive_flags(ld);
     compact_bumps(ld);
@@ -709,10 +725,7 @@ int br_bump_spec_parse(const char *text, br_bump_spec *out, char *err, int err_s
     if (strlen(text) >= BR_BUMP_TEXT_MAX)
         return br_spec_errf(err, err_sz, "--bump %.64s...: too long, expected at most %d characters",
                          text, BR_BUMP_TEXT_MAX - 1);
-    br_spec_loader *ld = calloc(1, sizeof *ld);
-    char q[BR_QUOTE_BUF];
-    if (!ld)
-        return br_spec_errf(err, err_sz, "--bump %s: out of memory", br_spec_quote(text, q));
+    br_spec_loader *ld = br_calloc(1, sizeof *ld, "the bump parser");
     ld->name = "--bump";
     ld->err = err;
     ld->err_sz = err_sz;

@@ -332,6 +332,25 @@ static void test_negative_offset(void)
                "1 for a hypoid");
 }
 
+/* module_mm x teeth is the outer pitch diameter: bounded as outer_pitch_diameter_mm is */
+static void test_module_diameter(void)
+{
+    const char *set[] = {"gear.teeth=400", "gear.module_mm=20"};
+    EXPECT_ERR(k_base, set, 2,
+               "--set gear.module_mm=20: expected module_mm x teeth (the outer pitch diameter, here "
+               "20 x 400 = 8000 mm) in (0, 5000] mm");
+    char text[sizeof k_base + 16];
+    snprintf(text, sizeof text, "%s", k_base);
+    memcpy(strstr(text, "module_mm = 7.564"), "module_mm = 15.00", 17);
+    const char *z2[] = {"gear.teeth=400"};
+    EXPECT_ERR(text, z2, 1,
+               "t.ini:10: module_mm = 15: expected module_mm x teeth (the outer pitch diameter, "
+               "here 15 x 400 = 6000 mm) in (0, 5000] mm");
+    br_spec sp;
+    const char *ok[] = {"gear.teeth=400", "gear.module_mm=12.5"}; /* exactly 5000 mm */
+    ENSURE(load_ok(k_base, ok, 2, &sp) == 0);
+}
+
 static void test_conflicts(void)
 {
     EXPECT_ERR(with_base("outer_pitch_diameter_mm = 295\n"), NULL, 0,
@@ -676,6 +695,7 @@ int main(void)
     RUN(test_not_finite);
     RUN(test_out_of_range);
     RUN(test_negative_offset);
+    RUN(test_module_diameter);
     RUN(test_conflicts);
     RUN(test_bad_set_syntax);
     RUN(test_set_override);
