@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "util/afile.h"
+#include "util/mem.h"
 
 int br_cli_is(const char *arg, const char *name)
 {
@@ -86,8 +87,7 @@ int br_cli_grid(const char *opt, const char *v, int *n1, int *n2, int nmin)
 int br_cli_load_design(const br_cli_common *c, br_design *d)
 {
     char err[BR_ERR_MAX];
-    br_spec *s = malloc(sizeof *s);
-    if (!s) { fprintf(stderr, "bevelrig: out of memory\n"); return BR_EXIT_NUMERIC; }
+    br_spec *s = br_malloc(1, sizeof *s, "the scene");
     int rc = br_spec_load(c->scene, c->sets, c->n_sets, s, err, sizeof err);
     for (int i = 0; rc == 0 && i < c->n_bumps; i++) rc = br_spec_add_bump(s, c->bumps[i], err, sizeof err);
     for (int i = 0; rc == 0 && i < c->n_devs; i++) rc = br_spec_set_deviation(s, c->devs[i], err, sizeof err);

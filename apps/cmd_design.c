@@ -6,6 +6,7 @@
 
 #include "apps/cli.h"
 #include "util/vec.h"
+#include "util/mem.h"
 
 enum { U_NONE, U_MM, U_DEG };
 typedef struct blank_key { const char *key; size_t off; int unit; const char *what; } blank_key;
@@ -182,8 +183,7 @@ int br_cmd_design(int argc, char **argv)
         c.scene = argv[i];
     }
     if (!c.scene) { design_help(stderr); return BR_EXIT_INPUT; }
-    br_design *d = malloc(sizeof *d);
-    if (!d) return BR_EXIT_NUMERIC;
+    br_design *d = br_malloc(1, sizeof *d, "the design");
     int rc = br_cli_load_design(&c, d);
     if (rc == 0) {
         if (c.json) {

@@ -6,6 +6,8 @@
 
 #include "apps/cli.h"
 #include "util/vec.h"
+#include "util/jsonstream.h"
+#include "util/mem.h"
 
 typedef struct flank_opts {
     br_cli_common c;
@@ -111,6 +113,26 @@ static int write_csv(FILE *fp, const br_gearset *gs, const flank_opts *o, int *n
     return ferror(fp) ? -1 : 0;
 }
 
+typedef struct flank_ctx { const br_gearset *gs; const flank_opts *o; int n_bad; } flank_ctx;
+
+static cJSON *point_json(long k, void *ctx)
+{
+    flank_ctx *c = ctx;
+    int i = (int)(k / c->o->n2), j = (int)(k % c->o->n2);
+    br_v3 r, n;
+    int ok = node_point(c->gs, c->o, i, j, &r, &n);
+    c->n_bad += !ok;
+    cJSON *p = cJSON_CreateObject();
+    cJSON_AddNumberToObject(p, "s1", (double)i / (c->o->n1 - 1));
+    cJSON_AddNumberToObject(p, "s2", (double)j / (c->o->n2 - 1));
+    cJSON_AddNumberToObject(p, "x_mm", r.x); cJSON_AddNumberToObject(p, "y_mm", r.y);
+    cJSON_AddNumberToObject(p, "z_mm", r.z); cJSON_AddNumberToObject(p, "nx", n.x);
+    cJSON_AddNumberToObject(p, "ny", n.y); cJSON_AddNumberToObject(p, "nz", n.z);
+    cJSON_AddBoolToObject(p, "valid", ok);
+    return p;
+}
+
+/* the points stream one at a time: a 2001 x 2001 grid as a cJSON tree would take about 6 GB */
 static int write_json(FILE *fp, const br_gearset *gs, const flank_opts *o, int *n_bad)
 {
     cJSON *root = cJSON_CreateObject();
@@ -120,25 +142,10 @@ static int write_json(FILE *fp, const br_gearset *gs, const flank_opts *o, int *
     cJSON_AddNumberToObject(root, "tooth", o->tooth);
     cJSON_AddNumberToObject(root, "n_s1", o->n1);
     cJSON_AddNumberToObject(root, "n_s2", o->n2);
-    cJSON *pts = cJSON_AddArrayToObject(root, "points");
-    for (int i = 0; i < o->n1; i++)
-        for (int j = 0; j < o->n2; j++) {
-            br_v3 r, n;
-            int ok = node_point(gs, o, i, j, &r, &n);
-            *n_bad += !ok;
-            cJSON *p = cJSON_CreateObject();
-            cJSON_AddNumberToObject(p, "s1", (double)i / (o->n1 - 1));
-            cJSON_AddNumberToObject(p, "s2", (double)j / (o->n2 - 1));
-            cJSON_AddNumberToObject(p, "x_mm", r.x); cJSON_AddNumberToObject(p, "y_mm", r.y);
-            cJSON_AddNumberToObject(p, "z_mm", r.z); cJSON_AddNumberToObject(p, "nx", n.x);
-            cJSON_AddNumberToObject(p, "ny", n.y); cJSON_AddNumberToObject(p, "nz", n.z);
-            cJSON_AddBoolToObject(p, "valid", ok);
-            cJSON_AddItemToArray(pts, p);
-        }
-    char *txt = cJSON_Print(root);
+    flank_ctx c = {gs, o, 0};
+    int rc = br_json_stream(fp, root, "points", (long)o->n1 * o->n2, point_json, &c);
     cJSON_Delete(root);
-    int rc = txt && fprintf(fp, "%s\n", txt) > 0 ? 0 : -1;
-    free(txt);
+    *n_bad += c.n_bad;
     return rc;
 }
 
@@ -146,9 +153,9 @@ int br_cmd_flank(int argc, char **argv)
 {
     flank_opts o = {.side = BR_DRIVE, .n1 = 29, .n2 = 9, .tooth = 1};
     if (parse_flank(&o, argc, argv)) { flank_help(stderr); return BR_EXIT_INPUT; }
-    br_design *d = malloc(sizeof *d);
-    br_gearset *gs = malloc(sizeof *gs);
-    int rc = d && gs ? br_cli_load_design(&o.c, d) : BR_EXIT_NUMERIC;
+    br_design *d = br_malloc(1, sizeof *d, "the design");
+    br_gearset *gs = br_malloc(1, sizeof *gs, "the gear set");
+    int rc = br_cli_load_design(&o.c, d);
     int zt = rc ? 0 : (o.member == BR_GEAR ? d->in.z2 : d->in.z1);
     if (!rc && o.tooth > zt) {
         fprintf(stderr, "bevelrig flank: --tooth %d: expected a tooth number in [1, %d]\n", o.tooth, zt);

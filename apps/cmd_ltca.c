@@ -9,6 +9,7 @@
 #include "contact/ltca.h"
 #include "util/orders.h"
 #include "util/vec.h"
+#include "util/mem.h"
 
 static void ltca_help(FILE *fp)
 {
@@ -117,9 +118,9 @@ static cJSON *ltca_json(const br_ltca_result *r, int n_mesh, const br_ltca_opts 
         }
     }
     /* mesh orders over the sampled meshes: the last sample of a cycle repeats the next one's first */
-    double *x = malloc(sizeof(double) * n), amp[3];
+    double *x = br_malloc((size_t)n, sizeof(double), "loaded TE samples"), amp[3];
     int k = 0, bins[3] = {n_mesh, 2 * n_mesh, 3 * n_mesh};
-    for (int m = 0; m < n_mesh && x; m++)
+    for (int m = 0; m < n_mesh; m++)
         for (int i = 0; i < r[m].n - 1; i++) x[k++] = r[m].pos[i].te;
     cJSON *h = cJSON_AddObjectToObject(root, "harmonics");
     if (x && br_orders(x, k - (k & 1), bins, 3, amp) == 0) {
@@ -134,9 +135,8 @@ static cJSON *ltca_json(const br_ltca_result *r, int n_mesh, const br_ltca_opts 
 static int run(const ltca_args *a, const br_gearset *gs)
 {
     int n_mesh = a->rev ? gs->a.z2 : 1, rc = 0;
-    br_ltca_result *r = calloc((size_t)n_mesh, sizeof *r);
+    br_ltca_result *r = br_calloc((size_t)n_mesh, sizeof *r, "loaded meshes");
     br_cli_out cells = {0};
-    if (!r) return BR_EXIT_NUMERIC;
     if (a->cells && br_cli_out_open(&cells, a->cells)) { free(r); return BR_EXIT_INPUT; }
     for (int m = 0; m < n_mesh && !rc; m++) {
         br_ltca_opts o = a->o;
@@ -170,9 +170,9 @@ int br_cmd_ltca(int argc, char **argv)
     ltca_args a = {.o = br_ltca_default_opts()};
     if (parse_ltca(&a, argc, argv)) { ltca_help(stderr); return BR_EXIT_INPUT; }
     if (a.rev && a.o.n_pos == br_ltca_default_opts().n_pos) a.o.n_pos = 15;
-    br_design *d = malloc(sizeof *d);
-    br_gearset *gs = malloc(sizeof *gs);
-    int rc = d && gs ? br_cli_build_side(&a.c, a.o.side, d, gs) : BR_EXIT_NUMERIC;
+    br_design *d = br_malloc(1, sizeof *d, "the design");
+    br_gearset *gs = br_malloc(1, sizeof *gs, "the gear set");
+    int rc = br_cli_build_side(&a.c, a.o.side, d, gs);
     if (!rc) {
         rc = run(&a, gs);
         br_gearset_free(gs);

@@ -9,6 +9,7 @@
 #include "apps/cli.h"
 #include "rigs/plan.h"
 #include "util/vec.h"
+#include "util/mem.h"
 
 static void plan_help(FILE *fp)
 {
@@ -196,11 +197,11 @@ int br_cmd_plan(int argc, char **argv)
 {
     plan_args a = {.o = br_plan_default_opts()};
     if (parse_plan(&a, argc, argv)) { plan_help(stderr); return BR_EXIT_INPUT; }
-    br_design *d = malloc(sizeof *d);
-    br_gearset *gs = malloc(sizeof *gs);
-    br_plan *p = malloc(sizeof *p);
+    br_design *d = br_malloc(1, sizeof *d, "the design");
+    br_gearset *gs = br_malloc(1, sizeof *gs, "the gear set");
+    br_plan *p = br_malloc(1, sizeof *p, "the plan");
     char err[BR_ERR_MAX];
-    int rc = d && gs && p ? br_cli_load_design(&a.c, d) : BR_EXIT_NUMERIC;
+    int rc = br_cli_load_design(&a.c, d);
     if (!rc && (rc = br_gearset_build(gs, d, BR_TCA_N1, BR_TCA_N2, 3, err, sizeof err))) {
         fprintf(stderr, "bevelrig plan: %s\n", err);
         br_gearset_free(gs);

@@ -9,6 +9,8 @@
 #include "contact/revolution.h"
 #include "contact/tca.h"
 #include "util/vec.h"
+#include "util/jsonstream.h"
+#include "util/mem.h"
 
 static void tca_help(FILE *fp)
 {
@@ -169,23 +171,19 @@ static int write_csv(FILE *fp, const br_tca_result *r)
     return ferror(fp) ? -1 : 0;
 }
 
-static cJSON *rev_path_json(const br_rev_result *v)
+static cJSON *rev_sample_json(long i, void *ctx)
 {
-    cJSON *path = cJSON_CreateArray();
-    for (int i = 0; i < v->n; i++) {
-        const br_rev_sample *s = &v->s[i];
-        cJSON *p = sample_json(s->phi1, s->te, s->pair, &s->c);
-        cJSON_AddNullToObject(p, "a_mm");
-        cJSON_AddNullToObject(p, "b_mm");
-        cJSON_AddStringToObject(p, "edge", br_edge_names[s->c.edge]);
-        cJSON_AddNumberToObject(p, "gear_tooth", s->gear_tooth);
-        cJSON_AddNumberToObject(p, "pinion_tooth", s->pinion_tooth);
-        cJSON_AddItemToArray(path, p);
-    }
-    return path;
+    const br_rev_sample *s = &((const br_rev_result *)ctx)->s[i];
+    cJSON *p = sample_json(s->phi1, s->te, s->pair, &s->c);
+    cJSON_AddNullToObject(p, "a_mm");
+    cJSON_AddNullToObject(p, "b_mm");
+    cJSON_AddStringToObject(p, "edge", br_edge_names[s->c.edge]);
+    cJSON_AddNumberToObject(p, "gear_tooth", s->gear_tooth);
+    cJSON_AddNumberToObject(p, "pinion_tooth", s->pinion_tooth);
+    return p;
 }
 
-/* the revolution's additions: TE p-p of the revolution, per_tooth, harmonics, its path */
+/* the revolution's additions: TE p-p of the revolution, per_tooth, harmonics (its path streams) */
 static void add_revolution(cJSON *root, const br_rev_result *v, int z2, int hunting)
 {
     cJSON_ReplaceItemInObject(root, "te_pp_arcsec", cJSON_CreateNumber(v->te_pp / BR_ARCSEC));
@@ -214,7 +212,7 @@ static void add_revolution(cJSON *root, const br_rev_result *v, int z2, int hunt
         cJSON_AddNumberToObject(o, "amplitude_arcsec", v->side_hi[m] / BR_ARCSEC);
         cJSON_AddItemToArray(sb, o);
     }
-    cJSON_ReplaceItemInObject(root, "path", rev_path_json(v));
+    cJSON_DeleteItemFromObject(root, "path");
 }
 
 static int write_rev_csv(FILE *fp, const br_rev_result *v)
@@ -276,24 +274,29 @@ static int run_tca(const tca_args *a, const br_gearset *gs, br_tca_result *r)
         ro.side = a->o.side; ro.mis = a->o.mis; ro.n_pos = a->o.n_pos; ro.hunting = a->rev == 2;
         int rc = br_revolution_run(gs, &ro, &v);
         if (rc) {
-            fprintf(stderr, "bevelrig tca: %s\n", rc == 2 ? "too many meshes or samples" : "no contact at some position of the revolution");
+            fprintf(stderr, "bevelrig tca: %s\n", rc == 2 ? v.err : "no contact at some position of the revolution");
             br_revolution_free(&v);
             return rc == 2 ? BR_EXIT_INPUT : BR_EXIT_NUMERIC;
         }
     }
+    int rc = 0;
     if (a->c.json) {
         cJSON *root = tca_json(r, &a->o);
-        if (a->rev) add_revolution(root, &v, gs->a.z2, a->rev == 2);
-        char *txt = cJSON_Print(root);
-        printf("%s\n", txt);
-        free(txt);
+        if (a->rev) {
+            add_revolution(root, &v, gs->a.z2, a->rev == 2);
+            rc = br_json_stream(stdout, root, "path", v.n, rev_sample_json, &v);
+        } else {
+            char *txt = cJSON_Print(root);
+            rc = printf("%s\n", txt) < 0;
+            free(txt);
+        }
         cJSON_Delete(root);
+        if (rc) { fprintf(stderr, "bevelrig tca: cannot write the JSON output\n"); rc = BR_EXIT_INPUT; }
     } else {
         print_summary(stdout, r);
         if (a->rev) print_rev_summary(&v, gs->a.z2);
     }
-    int rc = 0;
-    if (a->out) {
+    if (a->out && !rc) {
         br_cli_out out;
         if (br_cli_out_open(&out, a->out)) rc = BR_EXIT_INPUT;
         else if (br_cli_out_close(&out, (a->rev ? write_rev_csv(out.fp, &v) : write_csv(out.fp, r)) == 0)) rc = BR_EXIT_INPUT;
@@ -306,10 +309,10 @@ int br_cmd_tca(int argc, char **argv)
 {
     tca_args a = {.o = br_tca_default_opts()};
     if (parse_tca(&a, argc, argv)) { tca_help(stderr); return BR_EXIT_INPUT; }
-    br_design *d = malloc(sizeof *d);
-    br_gearset *gs = malloc(sizeof *gs);
-    br_tca_result *r = malloc(sizeof *r);
-    int rc = d && gs && r ? br_cli_build_side(&a.c, a.o.side, d, gs) : BR_EXIT_NUMERIC;
+    br_design *d = br_malloc(1, sizeof *d, "the design");
+    br_gearset *gs = br_malloc(1, sizeof *gs, "the gear set");
+    br_tca_result *r = br_malloc(1, sizeof *r, "the TCA result");
+    int rc = br_cli_build_side(&a.c, a.o.side, d, gs);
     if (!rc) {
         rc = run_tca(&a, gs, r);
         br_gearset_free(gs);

@@ -1,8 +1,11 @@
 /* bevelrig: the command-line program (thin: parse arguments, call the library). */
+#include <cjson/cJSON.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "apps/cli.h"
+#include "util/mem.h"
 
 static void usage(FILE *fp)
 {
@@ -21,8 +24,13 @@ static void usage(FILE *fp)
             BEVELRIG_VERSION);
 }
 
+/* cJSON's blocks come from the checked allocator too: a JSON output too large for memory is reported */
+static void *json_alloc(size_t n) { return br_malloc(n, 1, "JSON output"); }
+
 int main(int argc, char **argv)
 {
+    cJSON_Hooks hooks = {json_alloc, free};
+    cJSON_InitHooks(&hooks);
     if (argc < 2) { usage(stderr); return BR_EXIT_INPUT; }
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) { usage(stdout); return 0; }

@@ -7,6 +7,7 @@
 
 #include "scenes/spec.h"
 #include "util/solve.h"
+#include "util/mem.h"
 
 typedef struct cj_ctx {
     const br_generator *gg; const br_assembly *a; const br_mesh_point *mp;
@@ -109,8 +110,8 @@ static double eased_theta(const br_flank *f, const br_easeoff *eo, double R, dou
 static int apply_easeoff(br_flank *f, const br_easeoff *eo, int i0, int j0, br_v3 n_ref)
 {
     size_t nn = (size_t)f->n1 * f->n2;
-    double *th = malloc(nn * sizeof(double));
-    if (!th || br_flank_finish(f, i0, j0, n_ref)) { free(th); return -1; }
+    double *th = br_malloc(nn, sizeof(double), "the conjugate flank");
+    if (br_flank_finish(f, i0, j0, n_ref)) { free(th); return -1; }
     for (int i = 0; i < f->n1; i++)
         for (int j = 0; j < f->n2; j++) {
             int k = i * f->n2 + j;
@@ -128,8 +129,7 @@ int br_conjugate_pinion(br_flank *pin, const br_generator *gg, const br_chart *g
                         const br_easeoff *eo, int *n_outside)
 {
     size_t nn = (size_t)pin->n1 * pin->n2;
-    cj_grid g = {pin, gg, gchart, a, mp, malloc(nn * sizeof(double)), calloc(nn, 1)};
-    if (!g.lever || !g.outside) { free(g.lever); free(g.outside); return -1; }
+    cj_grid g = {pin, gg, gchart, a, mp, br_malloc(nn, sizeof(double), "the conjugate levers"), br_calloc(nn, 1, "the conjugate grid")};
     for (size_t k = 0; k < nn; k++) pin->status[k] = BR_NODE_NOCONV;
     double s1, s2, x[4] = {xM2[0], xM2[1], xM2[2], mp->phi20};
     br_chart_rz_to_s(&pin->chart, hypot(mp->M1.x, mp->M1.y), mp->M1.z, &s1, &s2);

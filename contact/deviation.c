@@ -1,6 +1,7 @@
 /* Measured deviations: a small CSV reader, the per-tooth grid check, the bicubic fields and
    their evaluation with the half-cell extrapolation and one-cell taper (GEOMETRY.md §7.1). */
 #include "contact/deviation.h"
+#include "util/mem.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -250,10 +251,7 @@ static int push_row(csv_rd *r, const dev_row *row)
                     BR_DEV_MAX_ROWS, BR_DEV_MAX_ROWS);
     if (r->n == r->cap) {
         size_t cap = r->cap ? 2 * r->cap : 1024;
-        dev_row *p = realloc(r->rows, cap * sizeof *p);
-        if (!p)
-            return fail(r, "%s:%d: out of memory", r->path, r->line);
-        r->rows = p;
+        r->rows = br_realloc(r->rows, cap, sizeof *r->rows, "deviation rows");
         r->cap = cap;
     }
     r->rows[r->n++] = *row;
@@ -384,9 +382,7 @@ static double line_s1(const tooth_grid *g, int i)
 static int build_tooth(csv_rd *r, const tooth_grid *g, br_bicubic_nu *sp)
 {
     int n1 = g->n_lines, n2 = g->n_pts;
-    double *x = malloc(sizeof(double) * ((size_t)n1 + n2 + (size_t)n1 * n2));
-    if (!x)
-        return fail(r, "%s: tooth %d: out of memory", r->path, g->p->tooth);
+    double *x = br_malloc((size_t)n1 + n2 + (size_t)n1 * n2, sizeof(double), "a deviation grid");
     double *x2 = x + n1, *f = x2 + n2;
     for (int i = 0; i < n1; i++) {
         x[i] = line_s1(g, i);
@@ -414,9 +410,7 @@ static int make_tooth(csv_rd *r, dev_row *p, int n, int *start, br_bicubic_nu *s
 
 static int make_teeth(csv_rd *r, br_devfield *out)
 {
-    int *start = malloc(sizeof(int) * (r->n + 1));
-    if (!start)
-        return fail(r, "%s: out of memory", r->path);
+    int *start = br_malloc((size_t)r->n + 1, sizeof(int), "deviation teeth");
     qsort(r->rows, r->n, sizeof *r->rows, cmp_tooth_s1);
     for (size_t a = 0, b; a < r->n && r->rc == 0; a = b) {
         for (b = a; b < r->n && r->rows[b].tooth == r->rows[a].tooth; b++)
@@ -455,11 +449,8 @@ int br_dev_load_csv(const char *path, const br_chart *chart, int n_teeth, br_dev
     r.fp = fopen(path, "r");
     if (!r.fp)
         return fail(&r, "%s: cannot open: %s", path, strerror(errno));
-    out->tooth = calloc((size_t)n_teeth, sizeof *out->tooth);
-    if (!out->tooth)
-        fail(&r, "%s: out of memory", path);
-    else
-        out->n_teeth = n_teeth;
+    out->tooth = br_calloc((size_t)n_teeth, sizeof *out->tooth, "deviation teeth");
+    out->n_teeth = n_teeth;
     if (r.rc == 0 && read_rows(&r) == 0)
         make_teeth(&r, out);
     fclose(r.fp);

@@ -1,5 +1,6 @@
 /* Flank grids: generation by marching, validity, spline, evaluation. */
 #include "contact/flank.h"
+#include "util/mem.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -11,11 +12,10 @@ int br_flank_alloc(br_flank *f, int member, int side, const br_chart *chart, int
     if (n1 < 4 || n2 < 4 || (long)n1 * n2 > BR_FLANK_MAX_NODES) return -1;
     size_t nn = (size_t)n1 * n2;
     f->member = member; f->side = side; f->chart = *chart; f->n1 = n1; f->n2 = n2;
-    f->theta = calloc(nn, sizeof(double));
-    f->status = calloc(nn, 1);
-    f->par = with_par ? calloc(3 * nn, sizeof(double)) : NULL;
+    f->theta = br_calloc(nn, sizeof(double), "a flank grid");
+    f->status = br_calloc(nn, 1, "a flank grid");
+    f->par = with_par ? br_calloc(3 * nn, sizeof(double), "a flank grid") : NULL;
     f->nsign = 1.0;
-    if (!f->theta || !f->status || (with_par && !f->par)) { br_flank_free(f); return -1; }
     return 0;
 }
 

@@ -1,5 +1,6 @@
 /* Inverse TCA: Gauss-Newton with trust region and a Nelder-Mead fallback. */
 #include "contact/inverse.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -139,8 +140,7 @@ int br_inverse_solve(const br_gearset *gs, const br_backlash_lin *bl, const br_i
                      double s1t, double s2t, const double *start, br_inverse_result *out)
 {
     memset(out, 0, sizeof *out);
-    br_tca_result *r = malloc(sizeof *r);
-    if (!r) { out->status = BR_INV_NO_CONTACT; snprintf(out->msg, sizeof out->msg, "out of memory"); return -1; }
+    br_tca_result *r = br_malloc(1, sizeof *r, "a TCA result");
     inv_ctx c = {gs, bl, o, r, {s1t, s2t}, 0, {0, 0}, INFINITY};
     double x[2] = {start ? start[0] : 0, start ? start[1] : 0}, f[2], fn = resid(&c, x, f);
     out->iters = gauss_newton(&c, x, f, &fn, o->max_iter);

@@ -8,6 +8,7 @@
 
 #include "contact/compliance.h"
 #include "util/solve.h"
+#include "util/mem.h"
 
 typedef struct cell {
     double delta;          /* unloaded rotational gap, rad */
@@ -97,10 +98,10 @@ static int grow(ltca_ctx *x, int n)
     if (n <= x->cap) return 0;
     free(x->C); free(x->rhs); free(x->act);
     x->cap = n;
-    x->C = malloc(sizeof(double) * (size_t)n * n);
-    x->rhs = malloc(sizeof(double) * n);
-    x->act = malloc(sizeof(int) * n);
-    return x->C && x->rhs && x->act ? 0 : -1;
+    x->C = br_malloc((size_t)n * n, sizeof(double), "the LTCA influence matrix");
+    x->rhs = br_malloc((size_t)n, sizeof(double), "the LTCA system");
+    x->act = br_malloc((size_t)n, sizeof(int), "the LTCA active set");
+    return 0;
 }
 
 /* Love's coefficients of unequal cells differ slightly: use the symmetric part everywhere */
@@ -335,8 +336,8 @@ static int linear_torque(ltca_ctx *x, pair_set *p, double *su, double *sv)
     if (grow(x, np)) return -1;
     ccache kc = {p->Cc, p->stamp, p->build, p->ncap};
     for (int i = 0; i < p->n; i++) { wu[i] = p->c[i].lever1; wv[i] = p->c[i].delta * p->c[i].lever1; }
-    double *z = malloc(sizeof(double) * np);
-    if (!z || solve_free(x, p->c, &kc, P, np, wu, z)) { free(z); return -1; }
+    double *z = br_malloc((size_t)np, sizeof(double), "the LTCA solution");
+    if (solve_free(x, p->c, &kc, P, np, wu, z)) { free(z); return -1; }
     for (int a = 0; a < np; a++) *su += p->c[P[a]].lever2 * z[a];
     if (solve_free(x, p->c, &kc, P, np, wv, z)) { free(z); return -1; }
     for (int a = 0; a < np; a++) *sv += p->c[P[a]].lever2 * z[a];
@@ -487,13 +488,12 @@ static int ctx_init(ltca_ctx *x, const br_gearset *gs, const br_ltca_opts *o)
                        fmax(b->smn1 - 2 * b->ham1 * tan(an), 0.1 * b->m_mn), an, d->E_mod_MPa, d->nu, lam);
     size_t nc = (size_t)o->n_strips * o->n_cells;
     for (int k = 0; k < 3; k++) {
-        x->p[k].c = malloc(sizeof(cell) * nc);
-        x->p[k].W = malloc(sizeof(double) * o->n_strips);
-        x->p[k].F = calloc(nc, sizeof(double));
+        x->p[k].c = br_malloc(nc, sizeof(cell), "LTCA cells");
+        x->p[k].W = br_malloc((size_t)o->n_strips, sizeof(double), "LTCA strips");
+        x->p[k].F = br_calloc(nc, sizeof(double), "LTCA cells");
         x->p[k].ncap = (int)nc;
-        x->p[k].Cc = malloc(sizeof(double) * nc * nc);
-        x->p[k].stamp = calloc(nc * nc, sizeof(unsigned));
-        if (!x->p[k].c || !x->p[k].W || !x->p[k].F || !x->p[k].Cc || !x->p[k].stamp) return -1;
+        x->p[k].Cc = br_malloc(nc * nc, sizeof(double), "the LTCA cell matrix");
+        x->p[k].stamp = br_calloc(nc * nc, sizeof(unsigned), "the LTCA cell matrix");
     }
     return 0;
 }
@@ -521,8 +521,8 @@ static void summarize(const br_gearset *gs, const br_ltca_opts *o, br_ltca_resul
     r->stiffness = nk ? ks / nk * 1e-3 : 0; /* N/mm/mm -> N/(mm um) */
     br_tca_opts t = br_tca_default_opts();
     t.side = o->side; t.mis = o->mis; t.base = o->base; t.ellipses = 0;
-    br_tca_result *tr = malloc(sizeof *tr);
-    if (tr && br_tca_run(gs, &t, tr) == 0) br_pattern_marking(gs, &t, tr, BR_DELTA_MARK, &r->marking);
+    br_tca_result *tr = br_malloc(1, sizeof *tr, "a TCA result");
+    if (br_tca_run(gs, &t, tr) == 0) br_pattern_marking(gs, &t, tr, BR_DELTA_MARK, &r->marking);
     free(tr);
 }
 
@@ -532,8 +532,8 @@ int br_ltca_run(const br_gearset *gs, const br_ltca_opts *o, br_ltca_result *r)
     if (o->n_pos < 3 || o->n_pos > BR_LTCA_MAX_POS || o->n_strips < 3 || o->n_strips > BR_LTCA_MAX_STRIPS ||
         o->n_cells < 3 || o->n_cells > BR_LTCA_MAX_CELLS || !(o->torque_gear >= 0) || !gs->side[o->side].built)
         return 2;
-    ltca_ctx *x = malloc(sizeof *x);
-    int rc = !x || ctx_init(x, gs, o) || br_pattern_alloc(&r->pressure, o->pattern_n1, o->pattern_n2) ||
+    ltca_ctx *x = br_malloc(1, sizeof *x, "the LTCA workspace");
+    int rc = ctx_init(x, gs, o) || br_pattern_alloc(&r->pressure, o->pattern_n1, o->pattern_n2) ||
              br_pattern_alloc(&r->marking, o->pattern_n1, o->pattern_n2) ? 3 : 0;
     for (long c = 0; !rc && c < (long)o->pattern_n1 * o->pattern_n2; c++) r->pressure.gap_um[c] = 0;
     if (!rc && o->cells_csv && o->base == 0)
@@ -567,9 +567,9 @@ int br_ltca_strip_hertz(double R, double q, double len, double Es, int n, double
     /* no bending: a zero-compliance beam table and kernel */
     br_tooth_beam_init(&x.beam[0], 1, 1, 1, 0, 1e300, 0.3, 1);
     x.beam[1] = x.beam[0];
-    cell *c = calloc((size_t)n, sizeof *c);
-    double *w = malloc(sizeof(double) * n), *F = calloc((size_t)n, sizeof(double));
-    int rc = c && w && F ? 0 : -1;
+    cell *c = br_calloc((size_t)n, sizeof *c, "Hertz strip cells");
+    double *w = br_malloc((size_t)n, sizeof(double), "Hertz strip cells"), *F = br_calloc((size_t)n, sizeof(double), "Hertz strip cells");
+    int rc = 0;
     for (int pass = 0; pass < 6 && rc == 0; pass++) {
         double cw = 2 * W / n, lo = 0, hi = 1e-6;
         for (int j = 0; j < n; j++) {

@@ -1,5 +1,6 @@
 /* Marking-compound pattern from Method B gaps. */
 #include "contact/pattern.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -10,9 +11,8 @@ int br_pattern_alloc(br_pattern *p, int n1, int n2)
     memset(p, 0, sizeof *p);
     if (n1 < 1 || n2 < 1 || (long)n1 * n2 > BR_FLANK_MAX_NODES) return -1;
     p->n1 = n1; p->n2 = n2;
-    p->mark = calloc((size_t)n1 * n2, 1);
-    p->gap_um = malloc(sizeof(float) * (size_t)n1 * n2);
-    if (!p->mark || !p->gap_um) { br_pattern_free(p); return -1; }
+    p->mark = br_calloc((size_t)n1 * n2, 1, "a contact pattern");
+    p->gap_um = br_malloc((size_t)n1 * n2, sizeof(float), "a contact pattern");
     for (long k = 0; k < (long)n1 * n2; k++) p->gap_um[k] = INFINITY;
     return 0;
 }

@@ -2,10 +2,12 @@
 #include "contact/revolution.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "util/orders.h"
+#include "util/mem.h"
 
 br_rev_opts br_rev_default_opts(void)
 {
@@ -18,12 +20,12 @@ static int gcd(int a, int b) { return b ? gcd(b, a % b) : a; }
 /* the nominal transfer window of pair 0 (identical teeth), else one pitch centred at M */
 static void nominal_window(const br_gearset *gs, const br_rev_opts *o, double w[2])
 {
-    br_tca_result *r = malloc(sizeof *r);
+    br_tca_result *r = br_malloc(1, sizeof *r, "a TCA result");
     br_tca_opts t = br_tca_default_opts();
     t.side = o->side; t.mis = o->mis; t.ellipses = 0; t.ignore_mods = 1;
     double half = BR_PI / gs->a.z1;
     w[0] = -half; w[1] = half;
-    if (r && br_tca_run(gs, &t, r) == 0 && r->have_transfers) {
+    if (br_tca_run(gs, &t, r) == 0 && r->have_transfers) {
         w[0] = r->phi1_transfer[0];
         w[1] = w[0] + 2 * half; /* exactly one pitch, so that the meshes tile the revolution */
     }
@@ -67,14 +69,15 @@ static int sample_meshes(const br_gearset *gs, const br_rev_opts *o, br_rev_resu
 static void peak_to_peak(const br_gearset *gs, br_rev_result *r)
 {
     int z2 = gs->a.z2;
-    double *lo = malloc(sizeof(double) * z2), *hi = malloc(sizeof(double) * z2), a = INFINITY, b = -INFINITY;
-    for (int t = 0; t < z2 && lo && hi; t++) { lo[t] = INFINITY; hi[t] = -INFINITY; }
-    for (int i = 0; i < r->n && lo && hi; i++) {
+    double *lo = br_malloc((size_t)z2, sizeof(double), "per-tooth TE"), *hi = br_malloc((size_t)z2, sizeof(double), "per-tooth TE");
+    double a = INFINITY, b = -INFINITY;
+    for (int t = 0; t < z2; t++) { lo[t] = INFINITY; hi[t] = -INFINITY; }
+    for (int i = 0; i < r->n; i++) {
         int t = r->s[i].mesh % z2;
         lo[t] = fmin(lo[t], r->s[i].te); hi[t] = fmax(hi[t], r->s[i].te);
         a = fmin(a, r->s[i].te); b = fmax(b, r->s[i].te);
     }
-    for (int t = 0; t < z2 && lo && hi; t++) r->tooth_pp[t] = hi[t] - lo[t];
+    for (int t = 0; t < z2; t++) r->tooth_pp[t] = hi[t] - lo[t];
     r->te_pp = b - a;
     free(lo);
     free(hi);
@@ -83,8 +86,7 @@ static void peak_to_peak(const br_gearset *gs, br_rev_result *r)
 /* mesh orders k z2 (per gear revolution) at bins k z2 R, sidebands (z2 -+ m) R */
 static void harmonics(const br_gearset *gs, br_rev_result *r)
 {
-    double *x = malloc(sizeof(double) * r->n);
-    if (!x) return;
+    double *x = br_malloc((size_t)r->n, sizeof(double), "the revolution TE");
     for (int i = 0; i < r->n; i++) x[i] = r->s[i].te;
     int R = (int)lround(r->revs), z2 = gs->a.z2, bins[3 + 2 * BR_REV_SIDEBANDS];
     double amp[3 + 2 * BR_REV_SIDEBANDS];
@@ -104,12 +106,19 @@ int br_revolution_run(const br_gearset *gs, const br_rev_opts *o, br_rev_result 
     int z1 = gs->a.z1, z2 = gs->a.z2;
     r->n_mesh = o->hunting ? z1 / gcd(z1, z2) * z2 : z2;
     r->n_pos = o->n_pos + (o->n_pos & 1); /* even, for the real FFT */
-    if (r->n_mesh > BR_REV_MAX_MESHES || (long)r->n_mesh * r->n_pos > 20000000L || r->n_pos < 4) return 2;
+    double bytes = (double)r->n_mesh * r->n_pos * sizeof *r->s;
+    if (r->n_mesh > BR_REV_MAX_MESHES || bytes > BR_REV_MAX_BYTES || r->n_pos < 4) {
+        char b[32], lim[32];
+        snprintf(r->err, sizeof r->err, "%s of %d/%d teeth: %d meshes (at most %d) x %d positions = %.0f samples need %s, "
+                 "more than %s: use fewer --positions", o->hunting ? "the hunting cycle" : "a revolution", z1, z2, r->n_mesh,
+                 BR_REV_MAX_MESHES, r->n_pos, (double)r->n_mesh * r->n_pos, br_mem_str(bytes, b, sizeof b),
+                 br_mem_str(BR_REV_MAX_BYTES, lim, sizeof lim));
+        return 2;
+    }
     r->n = r->n_mesh * r->n_pos;
     r->revs = (double)r->n_mesh / z2;
-    r->s = calloc((size_t)r->n, sizeof *r->s);
-    r->tooth_pp = calloc((size_t)z2, sizeof(double));
-    if (!r->s || !r->tooth_pp) { br_revolution_free(r); return 3; }
+    r->s = br_calloc((size_t)r->n, sizeof *r->s, "the revolution samples");
+    r->tooth_pp = br_calloc((size_t)z2, sizeof(double), "per-tooth TE");
     nominal_window(gs, o, r->window);
     int rc = sample_meshes(gs, o, r);
     if (rc) return rc;

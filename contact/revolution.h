@@ -7,6 +7,7 @@
 #include "contact/tca.h"
 
 #define BR_REV_MAX_MESHES 100000
+#define BR_REV_MAX_BYTES (1024.0 * 1024 * 1024) /* the samples of one run take at most 1 GiB */
 #define BR_REV_SIDEBANDS 3
 
 typedef struct br_rev_opts {
@@ -36,9 +37,11 @@ typedef struct br_rev_result {
     double h[3];            /* mesh-order harmonics 1..3, 0-to-peak, rad */
     double side_lo[BR_REV_SIDEBANDS], side_hi[BR_REV_SIDEBANDS]; /* first-order sidebands z2 -+ m per rev */
     int n_edge, warnings;
+    char err[240];          /* why the run was refused (return 2) */
 } br_rev_result;
 
-/* Returns 0, 2 (too many meshes), or 3 (no contact at some position). */
+/* Returns 0, 2 (too many meshes or samples: checked before allocating, the numbers in r->err), or
+   3 (no contact at some position). */
 int br_revolution_run(const br_gearset *gs, const br_rev_opts *o, br_rev_result *r);
 void br_revolution_free(br_rev_result *r);
 

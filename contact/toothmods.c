@@ -1,5 +1,6 @@
 /* Per-tooth deviations and bumps: loading, evaluation, candidate points. */
 #include "contact/toothmods.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -52,9 +53,9 @@ static void add_peaks(br_toothmods *m, int member, int side, int tooth)
 static int alloc_cands(br_toothmods *m, int member, int side)
 {
     if (m->cands[member][side]) return 0;
-    m->cands[member][side] = calloc((size_t)m->z[member], sizeof(br_tooth_cands));
+    m->cands[member][side] = br_calloc((size_t)m->z[member], sizeof(br_tooth_cands), "per-tooth start points");
     m->any[member][side] = 1;
-    return m->cands[member][side] ? 0 : -1;
+    return 0;
 }
 
 int br_toothmods_load(br_toothmods *m, const br_spec *spec, const br_chart chart[2], const int z[2],

@@ -1,5 +1,6 @@
 /* Alignment shift from a contact pattern: descriptor matching by Gauss-Newton. */
 #include "rigs/align.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -42,18 +43,18 @@ int br_align_simulate(const br_gearset *gs, const br_align_opts *o, double dV, d
         br_ltca_opts lo = br_ltca_default_opts();
         lo.side = o->side; lo.mis = m; lo.torque_gear = o->torque_gear;
         lo.n_pos = 11; lo.n_strips = 21; lo.n_cells = 9; lo.pattern_n1 = n1; lo.pattern_n2 = n2;
-        br_ltca_result *r = malloc(sizeof *r);
-        if (!r || br_ltca_run(gs, &lo, r)) rc = -1;
+        br_ltca_result *r = br_malloc(1, sizeof *r, "an LTCA result");
+        if (br_ltca_run(gs, &lo, r)) rc = -1;
         for (long c = 0; !rc && c < (long)n1 * n2; c++) w[c] = r->pressure.gap_um[c];
-        if (r) br_ltca_free(r);
+        br_ltca_free(r);
         free(r);
         return rc;
     }
     br_tca_opts t = br_tca_default_opts();
     t.side = o->side; t.mis = m; t.ellipses = 0; t.n_pos = 41;
-    br_tca_result *r = malloc(sizeof *r);
+    br_tca_result *r = br_malloc(1, sizeof *r, "a TCA result");
     br_pattern p;
-    if (!r || br_pattern_alloc(&p, n1, n2)) { free(r); return -1; }
+    if (br_pattern_alloc(&p, n1, n2)) { free(r); return -1; }
     if (br_tca_run(gs, &t, r)) rc = -1;
     else br_pattern_marking(gs, &t, r, BR_DELTA_MARK, &p);
     for (long c = 0; !rc && c < (long)n1 * n2; c++) w[c] = fmax(0.0, BR_DELTA_MARK * 1e3 - p.gap_um[c]);
@@ -113,8 +114,7 @@ int br_align_pattern(const br_gearset *gs, const br_align_opts *o, const double 
 {
     memset(res, 0, sizeof *res);
     if (br_pattern_descriptors(w, n1, n2, res->desc)) return 2;
-    fit_ctx c = {gs, o, n1, n2, malloc(sizeof(double) * n1 * n2), res->desc, 0};
-    if (!c.w) return 3;
+    fit_ctx c = {gs, o, n1, n2, br_malloc((size_t)n1 * n2, sizeof(double), "a pattern"), res->desc, 0};
     double best = INFINITY, x[2] = {0, 0}, r[5];
     int n = o->torque_gear > 0 ? 5 : 9;
     for (int a = 0; a < n; a++)

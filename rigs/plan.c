@@ -1,5 +1,6 @@
 /* Probe-path planning: targets, reachable map, inverse solves with continuation, coverage. */
 #include "rigs/plan.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -178,8 +179,8 @@ static void coverage(const br_gearset *gs, const br_plan_opts *o, br_plan *p, br
 int br_plan_run(const br_gearset *gs, const br_plan_opts *o, br_plan *p)
 {
     memset(p, 0, sizeof *p);
-    br_tca_result *r = malloc(sizeof *r);
-    if (!r || br_backlash_linear(gs, &p->bl)) { free(r); return 3; }
+    br_tca_result *r = br_malloc(1, sizeof *r, "a TCA result");
+    if (br_backlash_linear(gs, &p->bl)) { free(r); return 3; }
     if (tca_at(gs, o->side, 0, 0, 0, 1, r) || ellipse_extent(r, p->e_s)) p->e_s[0] = p->e_s[1] = 0.1;
     if (targets(o, p->e_s, p)) { free(r); return 2; }
     reachable_map(gs, o, p, r);

@@ -1,5 +1,6 @@
 /* FFT order amplitudes through kiss_fftr (float). */
 #include "util/orders.h"
+#include "util/mem.h"
 
 #include <kiss_fftr.h>
 #include <math.h>
@@ -8,9 +9,12 @@
 int br_orders(const double *x, int n, const int *bins, int nb, double *amp)
 {
     if (n < 4 || n % 2) return -1;
-    kiss_fftr_cfg cfg = kiss_fftr_alloc(n, 0, NULL, NULL);
-    kiss_fft_scalar *in = malloc(sizeof *in * (size_t)n);
-    kiss_fft_cpx *out = malloc(sizeof *out * (size_t)(n / 2 + 1));
+    size_t len = 0;
+    kiss_fftr_alloc(n, 0, NULL, &len); /* the plan's size, then the plan in our checked block */
+    void *plan = br_malloc(len, 1, "the FFT plan");
+    kiss_fftr_cfg cfg = kiss_fftr_alloc(n, 0, plan, &len);
+    kiss_fft_scalar *in = br_malloc((size_t)n, sizeof *in, "the FFT input");
+    kiss_fft_cpx *out = br_malloc((size_t)n / 2 + 1, sizeof *out, "the FFT output");
     int rc = -1;
     if (cfg && in && out) {
         double mean = 0;
@@ -29,6 +33,6 @@ int br_orders(const double *x, int n, const int *bins, int nb, double *amp)
     }
     free(in);
     free(out);
-    kiss_fftr_free(cfg);
+    free(plan);
     return rc;
 }

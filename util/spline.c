@@ -1,5 +1,6 @@
 /* Not-a-knot cubic spline slopes and bicubic Hermite patches. */
 #include "util/spline.h"
+#include "util/mem.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -20,8 +21,7 @@ static void tridiag(int n, double *a, double *b, double *c, double *r)
 int br_spline_slopes(int n, double h, const double *y, int ys, double *d, int ds)
 {
     if (n < 4) return -1;
-    double *w = malloc(sizeof(double) * 4 * (size_t)n);
-    if (!w) return -1;
+    double *w = br_malloc(4 * (size_t)n, sizeof(double), "spline work");
     double *a = w, *b = w + n, *c = w + 2 * n, *r = w + 3 * n;
     /* not-a-knot: continuous third derivative at the second and the second-last node */
     a[0] = 0; b[0] = 1; c[0] = 2;
@@ -63,9 +63,8 @@ int br_bicubic_build(br_bicubic *b, int n1, int n2, double a1, double b1, double
     memset(b, 0, sizeof *b);
     if (n1 < 4 || n2 < 4) return -1;
     size_t nn = (size_t)n1 * n2;
-    double *fx = malloc(sizeof(double) * 3 * nn);
-    b->coef = malloc(sizeof(double) * 16 * (size_t)(n1 - 1) * (n2 - 1));
-    if (!fx || !b->coef) { free(fx); free(b->coef); b->coef = NULL; return -1; }
+    double *fx = br_malloc(3 * nn, sizeof(double), "spline slopes");
+    b->coef = br_malloc(16 * (size_t)(n1 - 1) * (n2 - 1), sizeof(double), "spline coefficients");
     double *fy = fx + nn, *fxy = fy + nn;
     b->n1 = n1; b->n2 = n2; b->a1 = a1; b->a2 = a2;
     b->h1 = (b1 - a1) / (n1 - 1); b->h2 = (b2 - a2) / (n2 - 1);
@@ -180,9 +179,7 @@ int br_spline_slopes_nu(int n, const double *x, const double *y, int ys, double 
     for (int i = 0; i + 1 < n; i++)
         if (!(x[i + 1] > x[i]))
             return -1;
-    double *w = malloc(sizeof(double) * 4 * (size_t)n);
-    if (!w)
-        return -1;
+    double *w = br_malloc(4 * (size_t)n, sizeof(double), "spline work");
     double *a = w, *b = w + n, *c = w + 2 * n, *r = w + 3 * n;
     nu_system(n, x, y, ys, a, b, c, r);
     tridiag(n, a, b, c, r);
@@ -235,16 +232,11 @@ int br_bicubic_nu_build(br_bicubic_nu *b, int n1, int n2, const double *x1, cons
     if (n1 < 4 || n2 < 4 || !nodes_ok(n1, x1) || !nodes_ok(n2, x2))
         return -1;
     size_t nn = (size_t)n1 * n2;
-    double *fx = malloc(sizeof(double) * 3 * nn);
-    b->x1 = malloc(sizeof(double) * ((size_t)n1 + n2));
-    b->coef = malloc(sizeof(double) * 16 * (size_t)(n1 - 1) * (n2 - 1));
+    double *fx = br_malloc(3 * nn, sizeof(double), "spline slopes");
+    b->x1 = br_malloc((size_t)n1 + n2, sizeof(double), "spline knots");
+    b->coef = br_malloc(16 * (size_t)(n1 - 1) * (n2 - 1), sizeof(double), "spline coefficients");
     b->n1 = n1;
     b->n2 = n2;
-    if (!fx || !b->x1 || !b->coef) {
-        free(fx);
-        br_bicubic_nu_free(b);
-        return -1;
-    }
     b->x2 = b->x1 + n1;
     memcpy(b->x1, x1, sizeof(double) * (size_t)n1);
     memcpy(b->x2, x2, sizeof(double) * (size_t)n2);

@@ -31,7 +31,7 @@ target_compile_definitions(bevelrig_fuzzlib PUBLIC BEVELRIG_VERSION="${PROJECT_V
 target_link_libraries(bevelrig_fuzzlib PRIVATE PkgConfig::INIH PkgConfig::KISSFFT
                       PUBLIC PkgConfig::CJSON m)
 
-set(BR_FUZZ_HARNESSES fuzz_scene fuzz_set fuzz_bump fuzz_deviation)
+set(BR_FUZZ_HARNESSES fuzz_scene fuzz_set fuzz_bump fuzz_deviation fuzz_pattern)
 foreach(name ${BR_FUZZ_HARNESSES})
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.c)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
