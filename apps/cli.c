@@ -97,6 +97,14 @@ int br_cli_load_design(const br_cli_common *c, br_design *d)
     return rc;
 }
 
+int br_cli_out_check(const char *opt, const char *path)
+{
+    if (!strcmp(path, "-") || br_afile_check(path) == 0) return 0;
+    if (!*path) fprintf(stderr, "bevelrig: %s '': expected a file path (or - for standard output)\n", opt);
+    else fprintf(stderr, "bevelrig: %s %s: cannot write: %s\n", opt, path, strerror(errno));
+    return -1;
+}
+
 int br_cli_out_open(br_cli_out *o, const char *path)
 {
     memset(o, 0, sizeof *o);

@@ -42,6 +42,10 @@ int br_cli_grid(const char *opt, const char *v, int *n1, int *n2, int nmin);
 /* Load and compile the scene: prints the loader's message and returns its exit status. */
 int br_cli_load_design(const br_cli_common *c, br_design *d);
 
+/* Check an output path given to option `opt` before any work (util/afile.h br_afile_check):
+   prints "bevelrig: OPT PATH: cannot write: reason" and returns -1 when it cannot be written. */
+int br_cli_out_check(const char *opt, const char *path);
+
 /* Open the output (stdout when path is NULL or "-"); write; commit. */
 typedef struct br_cli_out { FILE *fp; int is_file; br_afile f; } br_cli_out;
 int br_cli_out_open(br_cli_out *o, const char *path);

@@ -52,7 +52,7 @@ static int flank_arg(flank_opts *o, int argc, char **argv, int *i)
         if (!v || br_cli_number("--tooth", v, 1, 1000, &t) || t != (int)t) return -1;
         o->tooth = (int)t;
     } else if (br_cli_is(a, "--out")) {
-        if (!(o->out = br_cli_value(argc, argv, i, a))) return -1;
+        if (!(o->out = br_cli_value(argc, argv, i, a)) || br_cli_out_check("--out", o->out)) return -1;
     } else {
         fprintf(stderr, "bevelrig flank: unexpected argument '%s'\n", a);
         return -1;

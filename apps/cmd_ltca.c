@@ -37,7 +37,7 @@ static int parse_ltca(ltca_args *a, int argc, char **argv)
         double x;
         if (!strcmp(arg, "--help") || !strcmp(arg, "-h")) { ltca_help(stdout); exit(0); }
         if (!strcmp(arg, "--revolution")) { a->rev = 1; continue; }
-        if (br_cli_is(arg, "--cells")) { if (!(a->cells = br_cli_value(argc, argv, &i, arg))) return -1; continue; }
+        if (br_cli_is(arg, "--cells")) { if (!(a->cells = br_cli_value(argc, argv, &i, arg)) || br_cli_out_check("--cells", a->cells)) return -1; continue; }
         if (arg[0] != '-' && !a->c.scene) { a->c.scene = arg; continue; }
         const char *v = br_cli_is(arg, "--torque") || br_cli_is(arg, "--positions") ? br_cli_value(argc, argv, &i, arg) : NULL;
         if (br_cli_is(arg, "--torque")) {

@@ -70,7 +70,7 @@ static int parse_tca(tca_args *a, int argc, char **argv)
             if (a->rev && a->rev != want) { fprintf(stderr, "bevelrig tca: --revolution and --hunting exclude each other\n"); return -1; }
             a->rev = want;
         } else if (br_cli_is(argv[i], "--out")) {
-            if (!(a->out = br_cli_value(argc, argv, &i, "--out"))) return -1;
+            if (!(a->out = br_cli_value(argc, argv, &i, "--out")) || br_cli_out_check("--out", a->out)) return -1;
         } else if (br_cli_is(argv[i], "--positions")) {
             const char *v = br_cli_value(argc, argv, &i, "--positions");
             double x;

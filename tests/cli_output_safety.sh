@@ -3,7 +3,9 @@
 # (util/afile.c: a temporary in the target's folder, renamed when complete). A failing run leaves
 # an existing file byte-identical (the same inode: not even rewritten); a successful run replaces
 # it; no temporary is left in the output folder either way; an output folder that does not exist
-# is an input error (exit 2) whose message names the path.
+# is an input error (exit 2) whose message names the path, found before any work is done; a
+# symlink's target is replaced and the link kept; an existing file keeps its mode, a new one
+# follows the umask; SIGTERM during a write removes the temporary; a FIFO is written in place.
 set -u
 BIN=$1; SRC=$2
 S=$SRC/scenes/hypoid-8x39.ini
@@ -105,6 +107,54 @@ for cmd in flank tca; do
   [ -z "$(ls -A "$O/dir")" ] && ok || bad "$CASE: files written into the folder"
   only dir f.csv f.json t.csv
 done
+
+# ---- --out checked before any work: nothing on stdout, exit 2 --------------------------------
+CASE="tca --revolution, --out '' (empty)"
+status 2 "$(run "$BIN" tca "$S" --revolution --out "")"
+grep -q "expected a file path" "$T/stderr" && ok || bad "$CASE: message: $(cat "$T/stderr")"
+[ -s "$T/stdout" ] && bad "$CASE: the analysis ran before the check" || ok
+CASE="tca --revolution, --out into a missing folder"
+status 2 "$(run "$BIN" tca "$S" --revolution --out "$O/nowhere/x.csv")"
+[ -s "$T/stdout" ] && bad "$CASE: the analysis ran before the check" || ok
+CASE="ltca --cells naming a folder"
+status 2 "$(run "$BIN" ltca "$S" --torque 20 --cells "$O/dir")"
+grep -qF -- "--cells $O/dir: cannot write: Is a directory" "$T/stderr" && ok || bad "$CASE: message: $(cat "$T/stderr")"
+only dir f.csv f.json t.csv
+
+# ---- a symlink: its target is replaced, the link stays -------------------------------------
+CASE="--out through a symlink"
+mkdir "$T/real"; printf 'old' > "$T/real/target.csv"; ln -s "$T/real/target.csv" "$O/link.csv"
+status 0 "$(run "$BIN" tca "$S" --out "$O/link.csv")"
+[ -L "$O/link.csv" ] && ok || bad "$CASE: the link was replaced by a file"
+[ "$(head -c 9 "$T/real/target.csv")" = "phi1_deg," ] && ok || bad "$CASE: the target was not written"
+[ -z "$(ls -A "$T/real" | grep -v '^target.csv$')" ] && ok || bad "$CASE: a temporary was left beside the target"
+CASE="--out through a relative, dangling symlink"
+ln -s sub/new.csv "$O/dangling.csv"; mkdir "$O/sub"
+status 0 "$(run "$BIN" tca "$S" --out "$O/dangling.csv")"
+[ -L "$O/dangling.csv" ] && [ -f "$O/sub/new.csv" ] && ok || bad "$CASE: link or target wrong: $(ls -l "$O" "$O/sub")"
+rm -rf "$O/link.csv" "$O/dangling.csv" "$O/sub"
+
+# ---- permissions: an existing file keeps its mode, a new one follows the umask ---------------
+CASE="an existing 0600 file keeps its mode"
+chmod 600 "$O/t.csv"
+status 0 "$(run "$BIN" tca "$S" --out "$O/t.csv")"
+[ "$(stat -c %a "$O/t.csv")" = 600 ] && ok || bad "$CASE: mode $(stat -c %a "$O/t.csv")"
+CASE="a new file under umask 027"
+status 0 "$( (umask 027; run "$BIN" tca "$S" --out "$O/new.csv") )"
+[ "$(stat -c %a "$O/new.csv")" = 640 ] && ok || bad "$CASE: mode $(stat -c %a "$O/new.csv")"
+rm -f "$O/new.csv"
+only dir f.csv f.json t.csv
+
+# ---- a run killed by SIGTERM while writing leaves the old file and no temporary -------------
+CASE="SIGTERM during a long write"; plant big.csv
+"$BIN" flank "$S" --member gear --grid 2001x2001 --out "$O/big.csv" >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 100); do ls "$O" | grep -q '^big.csv.tmp' && break; sleep 0.1; done
+ls "$O" | grep -q '^big.csv.tmp' && ok || bad "$CASE: no temporary appeared within 10 s"
+kill -TERM $pid; wait $pid; got=$?
+[ "$got" = 143 ] && ok || bad "$CASE: exit $got, want 143 (killed by SIGTERM)"
+untouched big.csv; only big.csv dir f.csv f.json t.csv
+rm -f "$O/big.csv"
 
 # a FIFO (or a device) named by --out is written in place, never replaced by a regular file
 FIFO_DIR=$(mktemp -d); mkfifo "$FIFO_DIR/fifo"
