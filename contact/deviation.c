@@ -378,6 +378,42 @@ static double line_s1(const tooth_grid *g, int i)
     return s1;
 }
 
+/* sample coordinates along one direction: each cell at 8 steps, and the half-cell bands beyond the
+   end nodes (where the spline extrapolates) at 4; returns the count (at most 8 (n - 1) + 9) */
+static int lattice(const double *x, int n, double *u)
+{
+    int k = 0;
+    double lo = x[1] - x[0], hi = x[n - 1] - x[n - 2];
+    for (int m = 4; m > 0; m--) u[k++] = x[0] - 0.125 * m * lo;
+    for (int i = 0; i < n - 1; i++)
+        for (int m = 0; m < 8; m++) u[k++] = x[i] + (x[i + 1] - x[i]) * m / 8.0;
+    for (int m = 0; m <= 4; m++) u[k++] = x[n - 1] + 0.125 * m * hi;
+    return k;
+}
+
+/* The field must stay within BR_DEV_MAX_UM where it is not tapered (the measured box and half a
+   cell beyond): profile lines very close together with different values make the not-a-knot
+   spline overshoot (1e-6 apart: about 9e4 um), and that is a bad file, not a deviation. */
+static int check_overshoot(csv_rd *r, const tooth_grid *g, const br_bicubic_nu *sp)
+{
+    double *u1 = br_malloc(8 * (size_t)sp->n1 + 9, sizeof(double), "a deviation check");
+    double *u2 = br_malloc(8 * (size_t)sp->n2 + 9, sizeof(double), "a deviation check");
+    int m1 = lattice(sp->x1, sp->n1, u1), m2 = lattice(sp->x2, sp->n2, u2), bad = 0;
+    double worst = 0, at[2] = {0, 0};
+    for (int i = 0; i < m1; i++)
+        for (int j = 0; j < m2; j++) {
+            double v = br_bicubic_nu_eval(sp, u1[i], u2[j], NULL, NULL);
+            if (!(fabs(v) <= fabs(worst))) { worst = v; at[0] = u1[i]; at[1] = u2[j]; }
+        }
+    free(u1);
+    free(u2);
+    if (!(fabs(worst) <= BR_DEV_MAX_UM))
+        bad = fail(r, "%s:%d: tooth %d: the interpolated deviation reaches %.4g um at s1 %.6g, s2 %.6g: expected "
+                      "within +-%g um (nodes too close together for their values make the spline overshoot)",
+                   r->path, g->first_line, g->p->tooth, worst, at[0], at[1], BR_DEV_MAX_UM);
+    return bad;
+}
+
 /* nodes: each line's first s1, the first line's s2 */
 static int build_tooth(csv_rd *r, const tooth_grid *g, br_bicubic_nu *sp)
 {
@@ -396,6 +432,10 @@ static int build_tooth(csv_rd *r, const tooth_grid *g, br_bicubic_nu *sp)
     if (bad)
         return fail(r, "%s:%d: tooth %d: cannot build the spline (nodes too close, or out of "
                        "memory)", r->path, g->first_line, g->p->tooth);
+    if (check_overshoot(r, g, sp)) {
+        br_bicubic_nu_free(sp);
+        return r->rc;
+    }
     return 0;
 }
 

@@ -113,29 +113,45 @@ static char *repeat(char c, size_t n)
 /* Found by reading deviation.c: a profile line's node was the s1 of its lowest-s2 point, which may
    lie up to 1e-6 beyond the line's start, so the nodes of two lines could come 1e-16 apart: this
    file loaded and its spline reached 9.4e14 um at (0.25, 0.5). The node is now the line's
-   smallest s1 (more than 1e-6 from the next line's). */
+   smallest s1 (more than 1e-6 from the next line's). Two lines 1e-6 apart and 1 um apart in value
+   still make the spline reach about 9e4 um, so such a file is refused (docs/deviations.md: the
+   interpolated field stays within +-1000 um); 1e-3 um apart it loads. */
+static const char *close_lines_csv(const char *step)
+{
+    static char csv[1024];
+    snprintf(csv, sizeof csv, "tooth,s1,s2,dev_um\n"
+                              "1,0.000001,0,0\n1,0,0.3,0\n1,0,0.6,0\n1,0,1,0\n"
+                              "1,0.0000010000000001,0,%s\n1,0.0000010000000001,0.3,%s\n"
+                              "1,0.0000010000000001,0.6,%s\n1,0.0000010000000001,1,%s\n"
+                              "1,0.5,0,0\n1,0.5,0.3,0\n1,0.5,0.6,0\n1,0.5,1,0\n"
+                              "1,1,0,0\n1,1,0.3,0\n1,1,0.6,0\n1,1,1,0\n", step, step, step, step);
+    return csv;
+}
+
 static void test_dev_close_profile_lines(void)
 {
-    static const char csv[] = "tooth,s1,s2,dev_um\n"
-                              "1,0.000001,0,0\n1,0,0.3,0\n1,0,0.6,0\n1,0,1,0\n"
-                              "1,0.0000010000000001,0,1\n1,0.0000010000000001,0.3,1\n"
-                              "1,0.0000010000000001,0.6,1\n1,0.0000010000000001,1,1\n"
-                              "1,0.5,0,0\n1,0.5,0.3,0\n1,0.5,0.6,0\n1,0.5,1,0\n"
-                              "1,1,0,0\n1,1,0.3,0\n1,1,0.6,0\n1,1,1,0\n";
     br_devfield f;
-    int rc = load_csv(csv, sizeof csv - 1, &f);
-    expect(__LINE__, "close profile lines", rc, 0, NULL);
+    const char *wild = close_lines_csv("1");
+    int rc = load_csv(wild, strlen(wild), &f);
+    expect(__LINE__, "close profile lines, 1 um step", rc, 2, "dev.csv:2: tooth 1: the interpolated deviation reaches ");
+    ENSURE(strstr(g_err, "expected within +-1000 um") != NULL);
+    ENSURE(f.n_measured == 0 && f.tooth == NULL);
+    br_dev_free(&f);
+    const char *tame = close_lines_csv("0.001");
+    rc = load_csv(tame, strlen(tame), &f);
+    expect(__LINE__, "close profile lines, 1e-3 um step", rc, 0, NULL);
     if (rc == 0) {
         const br_bicubic_nu *sp = &f.tooth[0];
         ENSURE(sp->n1 == 4 && sp->n2 == 4);
         ENSURE(sp->x1[0] == 0.0);                 /* not 1e-6 */
         ENSURE(sp->x1[1] == 0.0000010000000001);
         ENSURE_LE(1e-6, sp->x1[1] - sp->x1[0]);
-        ENSURE_NEAR(br_dev_eval_um(&f, 1, 0.0000010000000001, 0.3), 1.0, 1e-9);
-        ENSURE_NEAR(br_dev_eval_um(&f, 1, 0.5, 0.6), 0.0, 1e-9);
-        /* the spline through such data is still wild (two lines 1e-6 apart, 1 um apart in value),
-           but bounded by the data's own slope, not by 1e-16 */
-        ENSURE_LE(fabs(br_dev_eval_um(&f, 1, 0.25, 0.5)), 1e6);
+        ENSURE_NEAR(br_dev_eval_um(&f, 1, 0.0000010000000001, 0.3), 0.001, 1e-12);
+        ENSURE_NEAR(br_dev_eval_um(&f, 1, 0.5, 0.6), 0.0, 1e-12);
+        /* the overshoot scales with the step: about 90 um here, within the bound */
+        double v = fabs(br_dev_eval_um(&f, 1, 0.25, 0.5));
+        ENSURE_LE(1.0, v);
+        ENSURE_LE(v, 1000.0);
     }
     br_dev_free(&f);
 }
