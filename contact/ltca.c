@@ -530,8 +530,14 @@ int br_ltca_run(const br_gearset *gs, const br_ltca_opts *o, br_ltca_result *r)
 {
     memset(r, 0, sizeof *r);
     if (o->n_pos < 3 || o->n_pos > BR_LTCA_MAX_POS || o->n_strips < 3 || o->n_strips > BR_LTCA_MAX_STRIPS ||
-        o->n_cells < 3 || o->n_cells > BR_LTCA_MAX_CELLS || !(o->torque_gear >= 0) || !gs->side[o->side].built)
+        o->n_cells < 3 || o->n_cells > BR_LTCA_MAX_CELLS || o->n_strips * o->n_cells > BR_LTCA_MAX_GRID ||
+        !(o->torque_gear >= 0) || !gs->side[o->side].built) {
+        snprintf(r->warning, sizeof r->warning, "expected positions in [3, %d], strips in [3, %d], cells in [3, %d] with "
+                 "strips x cells <= %d, a torque >= 0 and the side built; got %d, %d, %d, %g N mm",
+                 BR_LTCA_MAX_POS, BR_LTCA_MAX_STRIPS, BR_LTCA_MAX_CELLS, BR_LTCA_MAX_GRID, o->n_pos, o->n_strips,
+                 o->n_cells, o->torque_gear);
         return 2;
+    }
     ltca_ctx *x = br_malloc(1, sizeof *x, "the LTCA workspace");
     int rc = ctx_init(x, gs, o) || br_pattern_alloc(&r->pressure, o->pattern_n1, o->pattern_n2) ||
              br_pattern_alloc(&r->marking, o->pattern_n1, o->pattern_n2) ? 3 : 0;

@@ -13,6 +13,9 @@
 #define BR_LTCA_MAX_POS 1001
 #define BR_LTCA_MAX_STRIPS 201
 #define BR_LTCA_MAX_CELLS 61
+/* strips x cells: the cell matrices grow with its square (3 pairs x 12 bytes, and the active-set
+   system up to 8 (3 n)^2): 2500 keeps them under about 0.7 GB */
+#define BR_LTCA_MAX_GRID 2500
 
 typedef struct br_ltca_opts {
     int side;
@@ -50,10 +53,11 @@ typedef struct br_ltca_result {
     br_pattern pressure;           /* gap_um holds the largest pressure seen per cell (N/mm^2) */
     br_pattern marking;            /* light-load marking compound (6.35 um) */
     int warnings;
-    char warning[160];
+    char warning[256];
 } br_ltca_result;
 
-/* Returns 0, 2 (bad options) or 3 (no contact / the torque cannot be balanced). */
+/* Returns 0, 2 (bad options: the reason in r->warning, before anything is allocated) or 3 (no
+   contact / the torque cannot be balanced). */
 int br_ltca_run(const br_gearset *gs, const br_ltca_opts *o, br_ltca_result *r);
 void br_ltca_free(br_ltca_result *r);
 

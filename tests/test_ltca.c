@@ -37,6 +37,19 @@ static void run(br_ltca_result *r, double torque_Nm, int strips, int cells, int 
     ENSURE(br_ltca_run(GS, &o, r) == 0);
 }
 
+/* a grid whose cell matrices would not fit is refused with the reason, before any allocation
+   (201 x 61 cells would need about 5 GB of cell matrices) */
+static void test_grid_limit(void)
+{
+    br_ltca_opts o = br_ltca_default_opts();
+    o.torque_gear = 20e3;
+    o.n_strips = BR_LTCA_MAX_STRIPS; o.n_cells = BR_LTCA_MAX_CELLS;
+    ENSURE(br_ltca_run(GS, &o, &R) == 2);
+    ENSURE(strstr(R.warning, "strips x cells <= 2500") && strstr(R.warning, "got 41, 201, 61"));
+    ENSURE(R.n == 0 && R.pressure.gap_um == NULL);
+    br_ltca_free(&R);
+}
+
 /* torque -> 0 gives the unloaded TE; the loads carry the applied torque */
 static void test_limits_and_balance(void)
 {
@@ -102,6 +115,7 @@ int main(int argc, char **argv)
     g_long = argc > 1 && !strcmp(argv[1], "--long");
     RUN(test_hertz_strip);
     GS = fixture_build("hypoid-8x39.ini", NULL, 0, 121, 61, 1);
+    RUN(test_grid_limit);
     RUN(test_limits_and_balance);
     RUN(test_grid_convergence);
     RUN(test_mesh_stiffness);

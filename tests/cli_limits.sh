@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# End-to-end limits (issue 6): sizes are refused with their numbers before anything big is
+# allocated, and an allocation that fails anyway is reported (exit 2, "out of memory: cannot
+# allocate N for WHAT"), never a crash. The out-of-memory case runs under `ulimit -v`, which
+# AddressSanitizer's shadow memory does not allow: it is skipped for a sanitizer build.
+set -u
+BIN=$1; SRC=$2
+S=$SRC/scenes/hypoid-8x39.ini
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+fail=0; pass=0
+ok()  { pass=$((pass+1)); }
+bad() { echo "FAIL: $*"; fail=$((fail+1)); }
+run() { "$@" >"$T/stdout" 2>"$T/stderr"; echo $?; }
+status() { [ "$2" = "$1" ] && ok || bad "$CASE: exit $2 (want $1): $(head -c 300 "$T/stderr")"; }
+says() { grep -qF -- "$1" "$T/stderr" && ok || bad "$CASE: message lacks '$1': $(head -c 400 "$T/stderr")"; }
+BIG=(--set pinion.teeth=199 --set gear.teeth=400)
+
+CASE="hunting cycle over the sample memory limit"
+status 2 "$( (ulimit -v 4000000; run "$BIN" tca "$S" "${BIG[@]}" --hunting --positions 4001) )"
+says "the hunting cycle of 199/400 teeth: 79600 meshes (at most 100000) x 4002 positions = 318559200 samples need 51 GB, more than 1.07 GB: use fewer --positions"
+[ -s "$T/stdout" ] && bad "$CASE: output written" || ok
+
+CASE="module x teeth over the diameter range"
+status 2 "$(run "$BIN" design "$S" --set gear.teeth=400 --set gear.module_mm=20)"
+says "--set gear.module_mm=20: expected module_mm x teeth (the outer pitch diameter, here 20 x 400 = 8000 mm) in (0, 5000] mm"
+
+CASE="flank grid over 2001"
+status 2 "$(run "$BIN" flank "$S" --member gear --grid 2002x3)"
+says "--grid 2002x3: expected NxM with N (lengthwise) and M (profile) in [2, 2001]"
+
+if ldd "$BIN" 2>/dev/null | grep -q 'libasan'; then
+  echo "skip: out-of-memory case (sanitizer build: ulimit -v does not apply)"
+else
+  CASE="allocation failure under ulimit -v"
+  # 79600 meshes x 62 positions of 160 bytes: 790 MB, within the limit but not within 600 MB
+  status 2 "$( (ulimit -v 600000; run "$BIN" tca "$S" "${BIG[@]}" --hunting --positions 61) )"
+  says "bevelrig: out of memory: cannot allocate "
+  says "for the revolution samples"
+  [ -s "$T/stdout" ] && bad "$CASE: output written" || ok
+fi
+echo "$pass passed, $fail failed"
+[ "$fail" = 0 ]
