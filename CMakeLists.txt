@@ -18,6 +18,7 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(KISSFFT REQUIRED IMPORTED_TARGET kissfft-float)
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 include(cmake/CheckOdeDouble.cmake)
 
 set(BR_WARN -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
@@ -46,8 +47,9 @@ target_compile_options(bevelrig PRIVATE ${BR_WARN})
 target_compile_definitions(bevelrig PUBLIC BEVELRIG_VERSION="${PROJECT_VERSION}"
   PRIVATE BR_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 # third-party headers as SYSTEM so that -Werror applies to our code only
-target_include_directories(bevelrig SYSTEM PRIVATE ${INIH_INCLUDE_DIRS} ${CJSON_INCLUDE_DIRS} ${KISSFFT_INCLUDE_DIRS})
-target_link_libraries(bevelrig PRIVATE PkgConfig::INIH PkgConfig::KISSFFT PUBLIC PkgConfig::CJSON m)
+target_include_directories(bevelrig SYSTEM PRIVATE ${INIH_INCLUDE_DIRS} ${CJSON_INCLUDE_DIRS} ${KISSFFT_INCLUDE_DIRS}
+  ${LIBARCHIVE_INCLUDE_DIRS})
+target_link_libraries(bevelrig PRIVATE PkgConfig::INIH PkgConfig::KISSFFT PkgConfig::LIBARCHIVE PUBLIC PkgConfig::CJSON m)
 
 # ---- the command-line program -------------------------------------------------------------
 file(GLOB BR_APP_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.c)

@@ -427,7 +427,7 @@ static void accumulate(const ltca_ctx *x, br_ltca_result *r, br_ltca_pos *q, dou
             strip_q[c->strip] += p->F[i] / (2 * c->a);
             len = 2 * c->a;
             q->n_loaded++;
-            int a = (int)(c->s1 * r->pressure.n1), b = (int)(c->s2 * r->pressure.n2);
+            int a = (int)(fmin(fmax(c->s1, 0), 1) * r->pressure.n1), b = (int)(fmin(fmax(c->s2, 0), 1) * r->pressure.n2);
             if (a >= r->pressure.n1) a = r->pressure.n1 - 1;
             if (b >= r->pressure.n2) b = r->pressure.n2 - 1;
             float pr = (float)(p->F[i] / c->area), *cellp = &r->pressure.gap_um[a * r->pressure.n2 + b];

@@ -573,7 +573,7 @@ static int check_module_diameter(br_spec_loader *ld)
         return 0;
     snprintf(val, sizeof val, "%g", s->gear.module_mm);
     where_prefix(ld, "module_mm", w, val, pre, sizeof pre);
-    return br_spec_fail(ld, "%s: expected module_mm x teeth (the outer pitch diameter, here %g x %d = %g mm) "
+    return br_spec_fail(ld, "%s: expected module_mm x teeth (the outer pitch diameter, here %g x %d = %.10g mm) "
                             "in (0, 5000] mm", pre, s->gear.module_mm, s->gear.teeth, de2);
 }
 

@@ -10,6 +10,9 @@ foreach(src ${BR_TEST_SRC})
   target_compile_definitions(${name} PRIVATE BR_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
     BR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(${name} PRIVATE bevelrig)
+  if(name STREQUAL "test_shard") # builds hostile tars with libarchive itself
+    target_link_libraries(${name} PRIVATE PkgConfig::LIBARCHIVE)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS quick TIMEOUT 600)
   if(name IN_LIST BR_LONG_TESTS)

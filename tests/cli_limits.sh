@@ -16,7 +16,7 @@ says() { grep -qF -- "$1" "$T/stderr" && ok || bad "$CASE: message lacks '$1': $
 BIG=(--set pinion.teeth=199 --set gear.teeth=400)
 
 CASE="hunting cycle over the sample memory limit"
-status 2 "$( (ulimit -v 4000000; run "$BIN" tca "$S" "${BIG[@]}" --hunting --positions 4001) )"
+status 2 "$(run "$BIN" tca "$S" "${BIG[@]}" --hunting --positions 4001)"
 says "the hunting cycle of 199/400 teeth: 79600 meshes (at most 100000) x 4002 positions = 318559200 samples need 51 GB, more than 1.07 GB: use fewer --positions"
 [ -s "$T/stdout" ] && bad "$CASE: output written" || ok
 

@@ -3,7 +3,7 @@
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 PKGS=(build-essential cmake pkg-config libode-dev libccd-dev libfcl-dev libosmesa6-dev libpng-dev
-      libcjson-dev libinih-dev libcairo2-dev fonts-dejavu-core libkissfft-dev
+      libcjson-dev libinih-dev libcairo2-dev fonts-dejavu-core libkissfft-dev libarchive-dev
       clang libclang-rt-14-dev valgrind)
 missing=()
 for p in "${PKGS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

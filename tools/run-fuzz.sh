@@ -20,7 +20,7 @@ command -v clang >/dev/null || { echo "run-fuzz: clang not found (bash tools/ins
 dir=build-fuzz
 # warnings are not errors here: this step looks for crashes (run-tests.sh holds the -Werror builds;
 # clang -Wall -Wextra was clean when this was written)
-harnesses=(${FUZZ_ONLY:-fuzz_scene fuzz_set fuzz_bump fuzz_deviation fuzz_pattern})
+harnesses=(${FUZZ_ONLY:-fuzz_scene fuzz_set fuzz_bump fuzz_deviation fuzz_pattern fuzz_shard})
 echo "== fuzz build ($dir, clang)"
 cmake -S . -B "$dir" -DCMAKE_C_COMPILER=clang -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBEVELRIG_FUZZ=ON \
   -DBEVELRIG_SANITIZE=OFF -DBEVELRIG_WERROR=OFF -DBEVELRIG_BUILD_TESTS=OFF -DBEVELRIG_BUILD_BENCH=OFF \
@@ -38,6 +38,7 @@ for h in "${harnesses[@]}"; do
     fuzz_bump) dict=tests/fuzz/bump.dict ;;
     fuzz_deviation) dict=tests/fuzz/deviation.dict ;;
     fuzz_pattern) dict=tests/fuzz/pattern.dict ;;
+    fuzz_shard) dict=tests/fuzz/shard.dict ;;
     *) echo "run-fuzz: unknown harness $h" >&2; exit 2 ;;
   esac
   mkdir -p "$work/$h" "$art/$h"

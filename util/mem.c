@@ -28,10 +28,15 @@ size_t br_mem_bytes(size_t n, size_t size)
     return n * size;
 }
 
-static void *failed(size_t bytes, const char *what)
+_Noreturn void br_out_of_memory(size_t bytes, const char *what)
 {
     oom(bytes, what);
     exit(2); /* a handler that returned */
+}
+
+static void *failed(size_t bytes, const char *what)
+{
+    br_out_of_memory(bytes, what);
 }
 
 void *br_malloc(size_t n, size_t size, const char *what)

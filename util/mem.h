@@ -20,6 +20,10 @@ void *br_malloc(size_t n, size_t size, const char *what);
 void *br_calloc(size_t n, size_t size, const char *what);
 void *br_realloc(void *p, size_t n, size_t size, const char *what);
 
+/* Report an allocation that failed elsewhere (a library's own, e.g. libarchive's) through the
+   handler: does not return. */
+_Noreturn void br_out_of_memory(size_t bytes, const char *what);
+
 /* Bytes of n elements of `size`, or SIZE_MAX on overflow: for limits checked before allocating. */
 size_t br_mem_bytes(size_t n, size_t size);
 

@@ -99,11 +99,8 @@ void br_bicubic_free(br_bicubic *b)
 static const double *locate(const br_bicubic *b, double s1, double s2, double *t, double *w)
 {
     double x = (s1 - b->a1) / b->h1, y = (s2 - b->a2) / b->h2;
-    int i = (int)x, j = (int)y;
-    if (!(x >= 0)) i = 0;
-    if (!(y >= 0)) j = 0;
-    if (i > b->n1 - 2) i = b->n1 - 2;
-    if (j > b->n2 - 2) j = b->n2 - 2;
+    /* clamp before converting: (int) of a value beyond INT_MAX (a point far off the grid) is undefined */
+    int i = x >= 0 ? (int)fmin(x, b->n1 - 2) : 0, j = y >= 0 ? (int)fmin(y, b->n2 - 2) : 0;
     *t = x - i;
     *w = y - j;
     return b->coef + 16 * (size_t)(i * (b->n2 - 1) + j);

@@ -23,15 +23,15 @@ add_library(bevelrig_fuzzlib STATIC ${BR_LIB_SRC})
 target_include_directories(bevelrig_fuzzlib PUBLIC ${PROJECT_SOURCE_DIR}/include
                            PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(bevelrig_fuzzlib SYSTEM PRIVATE ${INIH_INCLUDE_DIRS}
-                           ${CJSON_INCLUDE_DIRS} ${KISSFFT_INCLUDE_DIRS})
+                           ${CJSON_INCLUDE_DIRS} ${KISSFFT_INCLUDE_DIRS} ${LIBARCHIVE_INCLUDE_DIRS})
 target_compile_options(bevelrig_fuzzlib PRIVATE ${BR_WARN} ${BR_FUZZ_FLAGS}
                        -fsanitize=fuzzer-no-link,${BR_FUZZ_SAN})
 target_compile_definitions(bevelrig_fuzzlib PUBLIC BEVELRIG_VERSION="${PROJECT_VERSION}"
                            PRIVATE BR_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
-target_link_libraries(bevelrig_fuzzlib PRIVATE PkgConfig::INIH PkgConfig::KISSFFT
+target_link_libraries(bevelrig_fuzzlib PRIVATE PkgConfig::INIH PkgConfig::KISSFFT PkgConfig::LIBARCHIVE
                       PUBLIC PkgConfig::CJSON m)
 
-set(BR_FUZZ_HARNESSES fuzz_scene fuzz_set fuzz_bump fuzz_deviation fuzz_pattern)
+set(BR_FUZZ_HARNESSES fuzz_scene fuzz_set fuzz_bump fuzz_deviation fuzz_pattern fuzz_shard)
 foreach(name ${BR_FUZZ_HARNESSES})
   add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.c)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
