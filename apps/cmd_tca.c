@@ -153,6 +153,7 @@ static cJSON *tca_json(const br_tca_result *r, const br_tca_opts *o)
     cJSON_AddNumberToObject(dp, "s1", 0.5);
     cJSON_AddNumberToObject(dp, "s2", 0.5);
     cJSON_AddNumberToObject(root, "edge_samples", r->n_edge);
+    cJSON_AddNumberToObject(root, "extrapolated_samples", r->n_extrap);
     cJSON_AddNumberToObject(root, "warnings", r->warnings);
     if (r->warnings) cJSON_AddStringToObject(root, "warning", r->warning);
     cJSON_AddItemToObject(root, "path", path_json(r));

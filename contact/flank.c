@@ -178,9 +178,10 @@ int br_flank_node_valid(const br_flank *f, double s1, double s2)
 
 int br_flank_cell_valid(const br_flank *f, double s1, double s2)
 {
-    if (!(s1 >= 0 && s1 < 1 && s2 >= 0 && s2 < 1)) return 0; /* also NaN, and before any (int) */
+    if (!(s1 >= 0 && s1 <= 1 && s2 >= 0 && s2 <= 1)) return 0; /* also NaN, and before any (int) */
     int i = (int)floor(s1 * (f->n1 - 1)), j = (int)floor(s2 * (f->n2 - 1));
-    if (i < 0 || j < 0 || i >= f->n1 - 1 || j >= f->n2 - 1) return 0;
+    if (i > f->n1 - 2) i = f->n1 - 2; /* s = 1: the last cell */
+    if (j > f->n2 - 2) j = f->n2 - 2;
     const unsigned char *st = f->status + i * f->n2 + j;
     return st[0] == BR_NODE_OK && st[1] == BR_NODE_OK && st[f->n2] == BR_NODE_OK && st[f->n2 + 1] == BR_NODE_OK;
 }

@@ -60,7 +60,8 @@ double br_flank_theta_at(const br_flank *f, double R, double Z);
 /* The same at axial-plane coordinates (R, Z). */
 void br_flank_eval_rz(const br_flank *f, double R, double Z, br_v3 *r, br_v3 *n);
 
-/* Is the node nearest (s1, s2) valid? Are all four corners of the cell holding (s1, s2) valid? */
+/* Is the node nearest (s1, s2) valid? Are all four corners of the cell holding (s1, s2) valid
+   (0 outside [0, 1]^2 and for NaN)? */
 int br_flank_node_valid(const br_flank *f, double s1, double s2);
 int br_flank_cell_valid(const br_flank *f, double s1, double s2);
 

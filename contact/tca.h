@@ -51,6 +51,8 @@ typedef struct br_tca_result {
     br_gap_point centre;       /* contact centre (§4.7) */
     int centre_edge;
     int n_edge;                /* samples in edge contact */
+    int n_extrap;              /* samples whose contact lies in a cell with an invalid node (fillet, undercut,
+                                  unsolved): an extrapolated surface, not the real flank (a warning) */
     int warnings;              /* counted numerical warnings (a pair without contact, ...) */
     char warning[256];         /* the first warning */
 } br_tca_result;

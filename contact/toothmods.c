@@ -58,7 +58,7 @@ static int alloc_cands(br_toothmods *m, int member, int side)
     return 0;
 }
 
-int br_toothmods_load(br_toothmods *m, const br_spec *spec, const br_chart chart[2], const int z[2],
+int br_toothmods_load(br_toothmods *m, const br_spec *spec, const br_chart *chart, const int *z,
                       char *err, int err_sz)
 {
     memset(m, 0, sizeof *m);

@@ -25,8 +25,10 @@ typedef struct br_toothmods {
 /* No modifications at all (for the nominal, identical-teeth analysis). */
 extern const br_toothmods br_toothmods_none;
 
-/* Load the design's deviation files and bumps. Returns 0, or 2 with the reader's message. */
-int br_toothmods_load(br_toothmods *m, const br_spec *spec, const br_chart chart[2], const int z[2],
+/* Load the design's deviation files and bumps; chart and z are [member] arrays of 2 (pointers,
+   not [2] parameters: GCC 12 -O3 misreads those as 8-byte regions). Returns 0, or 2 with the
+   reader's message. */
+int br_toothmods_load(br_toothmods *m, const br_spec *spec, const br_chart *chart, const int *z,
                       char *err, int err_sz);
 void br_toothmods_free(br_toothmods *m);
 

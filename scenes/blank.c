@@ -327,7 +327,8 @@ double br_blank_default_cutter_radius(const br_blank_input *in)
     /* Rule: r_c0 ~ 0.8 R_m2 (a cutter somewhat smaller than the mean cone distance, the usual
        Gleason proportion), R_m2 ~ d_e2 / (2 sin delta) - b2/2 with delta the method-1 start value
        delta_int2 (hypoid) or the spiral-bevel delta2; then the nearest standard Gleason cutter
-       radius (1.75 2.5 3 3.75 4.5 5 6 7.5 9 in), the smaller one on a tie.
+       radius (1.75 2.5 3 3.75 4.5 5 6 7.5 9 in), the smaller one on a tie; outside
+       [1.75 / 1.25, 9 x 1.25] in, 0.8 R_m2 itself.
        Seed 000 (d_e2 294.996, b2 48.76): R_m2 ~ 127.5, 0.8 R_m2 = 102.0 -> 95.25 mm (3.75 in).
        Takeda (d_e2 96, b2 24, E 5): R_m2 ~ 54.2, 0.8 R_m2 = 43.4 -> 44.45 mm (1.75 in). */
     static const double inch[] = {1.75, 2.5, 3.0, 3.75, 4.5, 5.0, 6.0, 7.5, 9.0};
@@ -338,6 +339,9 @@ double br_blank_default_cutter_radius(const br_blank_input *in)
         delta = atan(u * cos(dS) / (1.2 * q));
     double target = 0.8 * (in->de2 / (2.0 * sin(delta)) - 0.5 * in->b2), best = 0.0;
     if (!(target > 0.0) || !isfinite(target)) return 0.0;
+    /* beyond the standard sizes (a 2 mm or a 5 m gear) the nearest one is no proportion at all:
+       the rule's own value */
+    if (target < 25.4 * inch[0] / 1.25 || target > 25.4 * inch[8] * 1.25) return target;
     for (size_t i = 0; i < sizeof inch / sizeof inch[0]; i++) {
         double r = 25.4 * inch[i];
         if (best == 0.0 || fabs(r - target) < fabs(best - target)) best = r;

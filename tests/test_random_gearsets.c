@@ -6,15 +6,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "contact/inverse.h"
-#include "contact/ltca.h"
-#include "scenes/design.h"
-#include "tests/test.h"
+#include "tests/pipeline.h"
 #include "util/rng.h"
 
 static int g_long = 0, g_verbose = 0, g_wide = 0; /* --long; -v prints every message; --wide: wide-range sets only */
-static br_tca_result TR;
-static br_ltca_result LR;
 
 /* log-uniform in [a, b] */
 static double log_u(double u, double a, double b) { return a * pow(b / a, u); }
@@ -65,63 +60,26 @@ static void random_scene(uint64_t id, char *buf, size_t n)
              0.5 * u[9] - 0.1, 16 + 8 * u[10], 2 + 10 * u[11], 10 + 40 * u[11], 0.0);
 }
 
-static int finite_tca(const br_tca_result *r)
-{
-    int ok = isfinite(r->te_pp);
-    for (int k = 0; k < r->n; k++)
-        if (r->s[k].pair != -2) ok &= isfinite(r->s[k].te) && isfinite(r->s[k].c.s1) && isfinite(r->s[k].c.s2);
-    return ok;
-}
-
 /* one gear set through every step; counts what failed with a named error */
-static void one_set(uint64_t id, int counts[5])
+static void one_set(uint64_t id, int counts[BR_PIPE_STEPS])
 {
-    char text[2048], err[BR_ERR_MAX];
-    static br_spec s;
-    static br_design d;
-    static br_gearset gs;
+    char text[2048];
     if (id % 2) wide_scene(id, text, sizeof text);
     else random_scene(id, text, sizeof text);
-    err[0] = 0;
-    int step = br_spec_load_string(text, "random.ini", NULL, 0, &s, err, sizeof err) ? 0
-               : br_design_compile(&s, &d, err, sizeof err)                          ? 1
-               : br_gearset_build(&gs, &d, 41, 21, 3, err, sizeof err)               ? 2
-                                                                                     : -1;
-    if (step >= 0) {
-        counts[step]++;
-        if (g_verbose) printf("  set %llu, step %d: %s\n", (unsigned long long)id, step, err);
-        ENSURE(strlen(err) > 0 && !strstr(err, "nan"));
-        if (step == 2) br_gearset_free(&gs);
-        return;
-    }
-    br_tca_opts o = br_tca_default_opts();
-    o.n_pos = 21;
+    br_pipe_opts o = br_pipe_default_opts();
     o.mis.dV = 0.05 * (2 * br_rng_uniform(7, id, 0) - 1);
     o.mis.dH = 0.05 * (2 * br_rng_uniform(7, id, 1) - 1);
-    if (br_tca_run(&gs, &o, &TR)) { counts[3]++; br_gearset_free(&gs); return; }
-    ENSURE(finite_tca(&TR));
-    br_backlash_lin bl;
-    ENSURE(br_backlash_linear(&gs, &bl) == 0 && isfinite(bl.cV) && isfinite(bl.cH) && isfinite(bl.cJ));
-    if (id % 4 == 0) { /* the inverse solve is the expensive step: every fourth set */
-        br_inverse_opts io = br_inverse_default_opts();
-        io.max_iter = 8;
-        br_inverse_result v;
-        int st = br_inverse_solve(&gs, &bl, &io, 0.5, 0.5, NULL, &v);
-        ENSURE(st == 0 || strlen(v.msg) > 0);
-        if (v.status != BR_INV_NO_CONTACT) ENSURE(isfinite(v.dV) && isfinite(v.dH) && isfinite(v.dJ));
-    }
-    br_ltca_opts lo = br_ltca_default_opts();
-    lo.n_pos = 5; lo.n_strips = 11; lo.n_cells = 7; lo.torque_gear = 1e3;
-    int lr = br_ltca_run(&gs, &lo, &LR);
-    if (lr == 0) ENSURE(isfinite(LR.te_pp) && isfinite(LR.max_q));
-    else { counts[4]++; ENSURE(strlen(LR.warning) > 0); }
-    br_ltca_free(&LR);
-    br_gearset_free(&gs);
+    o.inverse = id % 4 == 0; /* the inverse solve is the expensive step: every fourth set */
+    br_pipe p;
+    br_pipe_run(text, NULL, 0, &o, &p);
+    if (p.failed == BR_PIPE_OK) return;
+    counts[p.failed]++;
+    if (g_verbose) printf("  set %llu, step %d: %s\n", (unsigned long long)id, p.failed, p.err);
 }
 
 static void test_random_gearsets(void)
 {
-    int n = g_long ? 10000 : 100, counts[2][5] = {{0}};
+    int n = g_long ? 10000 : 100, counts[2][BR_PIPE_STEPS] = {{0}};
     for (int i = g_wide; i < n; i += 1 + g_wide) one_set((uint64_t)i, counts[i % 2]);
     for (int w = g_wide; w < 2; w++) {
         int *c = counts[w];
