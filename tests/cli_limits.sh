@@ -2,7 +2,7 @@
 # End-to-end limits (issue 6): sizes are refused with their numbers before anything big is
 # allocated, and an allocation that fails anyway is reported (exit 2, "out of memory: cannot
 # allocate N for WHAT"), never a crash. The out-of-memory case runs under `ulimit -v`, which
-# AddressSanitizer's shadow memory does not allow: it is skipped for a sanitizer build.
+# AddressSanitizer's shadow memory (and a valgrind wrapper) does not allow: it is skipped there.
 set -u
 BIN=$1; SRC=$2
 S=$SRC/scenes/hypoid-8x39.ini
@@ -28,8 +28,9 @@ CASE="flank grid over 2001"
 status 2 "$(run "$BIN" flank "$S" --member gear --grid 2002x3)"
 says "--grid 2002x3: expected NxM with N (lengthwise) and M (profile) in [2, 2001]"
 
-if ldd "$BIN" 2>/dev/null | grep -q 'libasan'; then
-  echo "skip: out-of-memory case (sanitizer build: ulimit -v does not apply)"
+if ! ldd "$BIN" >/dev/null 2>&1 || ldd "$BIN" | grep -q 'libasan'; then
+  # a sanitizer build reserves terabytes of shadow memory; a wrapper (valgrind) needs its own
+  echo "skip: out-of-memory case (sanitizer build or wrapped binary: ulimit -v does not apply)"
 else
   CASE="allocation failure under ulimit -v"
   # 79600 meshes x 62 positions of 160 bytes: 790 MB, within the limit but not within 600 MB

@@ -149,8 +149,8 @@ only dir f.csv f.json t.csv
 CASE="SIGTERM during a long write"; plant big.csv
 "$BIN" flank "$S" --member gear --grid 2001x2001 --out "$O/big.csv" >/dev/null 2>&1 &
 pid=$!
-for _ in $(seq 100); do ls "$O" | grep -q '^big.csv.tmp' && break; sleep 0.1; done
-ls "$O" | grep -q '^big.csv.tmp' && ok || bad "$CASE: no temporary appeared within 10 s"
+for _ in $(seq 3000); do ls "$O" | grep -q '^big.csv.tmp' && break; sleep 0.1; done # 300 s: valgrind is slow
+ls "$O" | grep -q '^big.csv.tmp' && ok || bad "$CASE: no temporary appeared within 300 s"
 kill -TERM $pid; wait $pid; got=$?
 [ "$got" = 143 ] && ok || bad "$CASE: exit $got, want 143 (killed by SIGTERM)"
 untouched big.csv; only big.csv dir f.csv f.json t.csv
