@@ -87,7 +87,12 @@ static int parse_tca(tca_args *a, int argc, char **argv)
     return 0;
 }
 
-static double as_json_num(double x) { return isfinite(x) ? x : -1.0; }
+/* a number, or null when it is not finite (never a sentinel value) */
+static void add_num_or_null(cJSON *o, const char *key, double x)
+{
+    if (isfinite(x)) cJSON_AddNumberToObject(o, key, x);
+    else cJSON_AddNullToObject(o, key);
+}
 
 /* the path fields every sample has (DESIGN.md: phi1_deg, te_arcsec, pair, s1, s2, pinion_s1, pinion_s2) */
 static cJSON *sample_json(double phi1, double te, int pair, const br_gap_point *c)
@@ -110,8 +115,8 @@ static cJSON *path_json(const br_tca_result *r)
         const br_tca_sample *s = &r->s[i];
         if (s->pair == -2) continue;
         cJSON *p = sample_json(s->phi1, s->te, s->pair, &s->c);
-        if (isfinite(s->a)) cJSON_AddNumberToObject(p, "a_mm", s->a); else cJSON_AddNullToObject(p, "a_mm");
-        cJSON_AddNumberToObject(p, "b_mm", as_json_num(s->b));
+        add_num_or_null(p, "a_mm", s->a);
+        add_num_or_null(p, "b_mm", s->b); /* was -1 when not finite */
         cJSON_AddStringToObject(p, "edge", br_edge_names[s->edge]);
         cJSON_AddItemToObject(p, "k_gear_per_mm", cJSON_CreateDoubleArray(s->kg, 2));
         cJSON_AddNumberToObject(p, "k_gear_dir_deg", s->kg_dir / BR_DEG);
@@ -166,8 +171,11 @@ static int write_csv(FILE *fp, const br_tca_result *r)
     for (int i = 0; i < r->n; i++) {
         const br_tca_sample *s = &r->s[i];
         if (s->pair == -2) continue;
-        fprintf(fp, "%.8f,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%s\n", s->phi1 / BR_DEG, s->te / BR_ARCSEC,
-                s->pair, s->c.s1, s->c.s2, s->c.p1, s->c.p2, s->a, s->b, br_edge_names[s->edge]);
+        char a[32] = "", b[32] = ""; /* empty, as in the revolution CSV, when there is no finite axis */
+        if (isfinite(s->a)) snprintf(a, sizeof a, "%.4f", s->a);
+        if (isfinite(s->b)) snprintf(b, sizeof b, "%.4f", s->b);
+        fprintf(fp, "%.8f,%.6f,%d,%.6f,%.6f,%.6f,%.6f,%s,%s,%s\n", s->phi1 / BR_DEG, s->te / BR_ARCSEC,
+                s->pair, s->c.s1, s->c.s2, s->c.p1, s->c.p2, a, b, br_edge_names[s->edge]);
     }
     return ferror(fp) ? -1 : 0;
 }
