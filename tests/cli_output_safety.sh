@@ -121,6 +121,20 @@ status 2 "$(run "$BIN" ltca "$S" --torque 20 --cells "$O/dir")"
 grep -qF -- "--cells $O/dir: cannot write: Is a directory" "$T/stderr" && ok || bad "$CASE: message: $(cat "$T/stderr")"
 only dir f.csv f.json t.csv
 
+# ---- as an unprivileged user: /dev/null is writable, a read-only folder is refused early ------
+if [ "$(id -u)" = 0 ] && command -v runuser >/dev/null && ldd "$BIN" >/dev/null 2>&1 &&
+   runuser -u nobody -- "$BIN" --version >/dev/null 2>&1 && runuser -u nobody -- test -r "$S"; then
+  CASE="nobody, --out /dev/null"
+  status 0 "$(run runuser -u nobody -- "$BIN" tca "$S" --out /dev/null)"
+  CASE="nobody, --out into a read-only folder"
+  mkdir "$T/ro"; chmod 555 "$T/ro"; chmod o+x "$T"
+  status 2 "$(run runuser -u nobody -- "$BIN" tca "$S" --revolution --out "$T/ro/x.csv")"
+  grep -qF -- "--out $T/ro/x.csv: cannot write: Permission denied" "$T/stderr" && ok || bad "$CASE: message: $(head -c 200 "$T/stderr")"
+  [ -s "$T/stdout" ] && bad "$CASE: the analysis ran before the check" || ok
+else
+  echo "skip: unprivileged-user cases (not root, no runuser, or a wrapped binary)"
+fi
+
 # ---- a symlink: its target is replaced, the link stays -------------------------------------
 CASE="--out through a symlink"
 mkdir "$T/real"; printf 'old' > "$T/real/target.csv"; ln -s "$T/real/target.csv" "$O/link.csv"

@@ -109,7 +109,10 @@ int br_afile_check(const char *path)
     struct stat st;
     if (!path || !*path) { errno = ENOENT; return -1; }
     if (resolve(path, real, sizeof real)) return -1;
-    if (stat(real, &st) == 0 && S_ISDIR(st.st_mode)) { errno = EISDIR; return -1; }
+    if (stat(real, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) { errno = EISDIR; return -1; }
+        if (!S_ISREG(st.st_mode)) return access(real, W_OK); /* a device or FIFO is written in place */
+    }
     folder_of(real, dir, sizeof dir);
     if (stat(dir, &st) != 0) return -1;
     if (!S_ISDIR(st.st_mode)) { errno = ENOTDIR; return -1; }

@@ -30,7 +30,8 @@ int br_afile_commit(br_afile *f);
 void br_afile_abort(br_afile *f);
 
 /* Can `path` be an output (before any work is done)? 0, or -1 with errno set: ENOENT for an
-   empty path or a missing folder, EISDIR for a folder, EACCES for a folder not writable. */
+   empty path or a missing folder, EISDIR for a folder, EACCES for a folder not writable (or a
+   device or FIFO not writable: those are written in place, so their folder does not matter). */
 int br_afile_check(const char *path);
 
 #endif
