@@ -35,14 +35,14 @@ static void run(const char *what, const char *const *sets, int n, const br_pipe_
 /* zero ease-off: the conjugate pinion, TE ~ 0 (line contact); 1000 um: valid, and a larger TE */
 static void test_easeoff(void)
 {
-    br_pipe_opts o = br_pipe_default_opts();
-    o.inverse = 1;
-    o.n1 = 121; o.n2 = 61; /* the TCA grid of the CLI: the conjugate's TE is the interpolant's error */
+    br_pipe_opts o = br_pipe_default_opts(), fine = o;
+    fine.n1 = 121; fine.n2 = 61; /* the TCA grid of the CLI: the conjugate's TE is the interpolant's error */
     br_pipe p0, pd, pl;
     const char *zero[] = {"easeoff.profile_crowning_um=0", "easeoff.lengthwise_crowning_um=0", "easeoff.bias_um=0"};
-    run("ease-off 0 / 0 / 0 um", zero, 3, &o, &p0);
+    run("ease-off 0 / 0 / 0 um (121 x 61)", zero, 3, &fine, &p0);
     ENSURE(p0.failed == BR_PIPE_OK);
     ENSURE_LE(p0.te_pp / BR_ARCSEC, 0.05); /* conjugate: TE ~ 0 (0.009" at 121 x 61) */
+    o.inverse = 1;
     run("ease-off of the scene (3 / 12 / 0 um)", NULL, 0, &o, &pd);
     ENSURE(pd.failed == BR_PIPE_OK && pd.n_extrap == 0);
     const char *large[] = {"easeoff.profile_crowning_um=1000", "easeoff.lengthwise_crowning_um=1000", "easeoff.bias_um=1000"};
@@ -86,7 +86,7 @@ static void test_misalignment_edge(void)
 }
 
 /* a gear set with only the required keys (the cutter radius, angles and widths computed) */
-static void sized(const char *what, int z1, int z2, double module, double offset_ratio, br_pipe *p)
+static void sized(const char *what, int z1, int z2, double module, double offset_ratio, int fine, br_pipe *p)
 {
     char text[512];
     double de2 = module * z2;
@@ -95,7 +95,7 @@ static void sized(const char *what, int z1, int z2, double module, double offset
              "[gear]\nteeth = %d\nmodule_mm = %.6g\nface_width_mm = %.6g\n",
              offset_ratio * de2, z1, z2, module, 0.15 * de2);
     br_pipe_opts o = br_pipe_default_opts();
-    o.n1 = 121; o.n2 = 61; /* the CLI's grid: on 41 x 21 a cell with one fillet node covers more of the flank */
+    if (fine) { o.n1 = 121; o.n2 = 61; } /* the CLI's grid: on 41 x 21 a cell with one fillet node covers more */
     br_pipe_run(text, NULL, 0, &o, p);
     show(what, p);
 }
@@ -104,16 +104,16 @@ static void sized(const char *what, int z1, int z2, double module, double offset
 static void test_sizes(void)
 {
     br_pipe p;
-    sized("3 / 3 teeth, module 5", 3, 3, 5, 0.05, &p);
+    sized("3 / 3 teeth, module 5", 3, 3, 5, 0.05, 0, &p);
     /* contact ratio below one and undercut flanks: a result, but flagged as not the real flank's */
     ENSURE(p.failed != BR_PIPE_OK || p.n_extrap > 0);
-    sized("3 / 40 teeth, module 5", 3, 40, 5, 0.1, &p);
-    sized("5 / 11 teeth, module 5", 5, 11, 5, 0.05, &p);
-    sized("200 / 400 teeth, 5000 mm", 200, 400, 12.5, 0.05, &p);
-    sized("12 / 400 teeth, 5000 mm", 12, 400, 12.5, 0.1, &p);
-    sized("9 / 37 teeth, module 0.05 mm", 9, 37, 0.05, 0.1, &p);
-    sized("9 / 37 teeth, module 100 mm", 9, 37, 100, 0.1, &p);
-    sized("10 / 41 teeth, module 5 (a middle one)", 10, 41, 5, 0.1, &p);
+    sized("3 / 40 teeth, module 5", 3, 40, 5, 0.1, 0, &p);
+    sized("5 / 11 teeth, module 5", 5, 11, 5, 0.05, 0, &p);
+    sized("200 / 400 teeth, 5000 mm", 200, 400, 12.5, 0.05, 0, &p);
+    sized("12 / 400 teeth, 5000 mm", 12, 400, 12.5, 0.1, 0, &p);
+    sized("9 / 37 teeth, module 0.05 mm", 9, 37, 0.05, 0.1, 0, &p);
+    sized("9 / 37 teeth, module 100 mm", 9, 37, 100, 0.1, 0, &p);
+    sized("10 / 41 teeth, module 5 (a middle one)", 10, 41, 5, 0.1, 1, &p);
     ENSURE(p.failed == BR_PIPE_OK && p.n_extrap == 0);
 }
 
