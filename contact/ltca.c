@@ -46,7 +46,24 @@ typedef struct ltca_ctx {
     double *C, *rhs;       /* scratch for the active set (n_a^2, n_a) */
     int *act;
     int cap;
+    /* per-run scratch of the active-set solver, (n_scr) each, n_scr the cells of one pair: no
+       static buffers, so runs may go on in several threads */
+    int *cand, *P, *P2, *viol;
+    double *excess, *wu, *wv;
+    size_t n_scr;
 } ltca_ctx;
+
+static void scratch_init(ltca_ctx *x, size_t n)
+{
+    x->n_scr = n;
+    x->cand = br_malloc(n, sizeof(int), "LTCA scratch");
+    x->P = br_malloc(n, sizeof(int), "LTCA scratch");
+    x->P2 = br_malloc(n, sizeof(int), "LTCA scratch");
+    x->viol = br_malloc(n, sizeof(int), "LTCA scratch");
+    x->excess = br_malloc(n, sizeof(double), "LTCA scratch");
+    x->wu = br_malloc(n, sizeof(double), "LTCA scratch");
+    x->wv = br_malloc(n, sizeof(double), "LTCA scratch");
+}
 
 br_ltca_opts br_ltca_default_opts(void)
 {
@@ -143,8 +160,7 @@ static int solve_free(ltca_ctx *x, const cell *c, const ccache *cache, const int
    start (e.g. the previous solution) and receives the loads. */
 static int lcp(ltca_ctx *x, const cell *c, const ccache *cache, int n, const double *w, double *F)
 {
-    static int cand[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS], P[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
-    int nc = 0, np = 0;
+    int *cand = x->cand, *P = x->P, nc = 0, np = 0;
     for (int i = 0; i < n; i++) {
         if (w[i] > 0) cand[nc++] = i; else F[i] = 0;
     }
@@ -176,9 +192,8 @@ static int lcp(ltca_ctx *x, const cell *c, const ccache *cache, int n, const dou
         /* KKT: free the cells whose interference exceeds their deflection: all of them while that
            makes progress, then the eight worst, then one at a time (Lawson-Hanson, which
            guarantees the next free solve a positive load for it) */
-        static int viol[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
-        static double excess[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
-        int np0 = np, nv = 0;
+        int *viol = x->viol, np0 = np, nv = 0;
+        double *excess = x->excess;
         double wmax = 0;
         for (int k = 0; k < nc; k++) wmax = fmax(wmax, w[cand[k]]);
         for (int k = 0; k < nc; k++) {
@@ -305,7 +320,7 @@ typedef struct torque_ctx { ltca_ctx *x; double target; int fail; } torque_ctx;
 /* gear torque (N mm) carried at pinion rotation D; loads left in p->F */
 static double gear_torque(ltca_ctx *x, double D, int *fail)
 {
-    double T = 0, w[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
+    double T = 0, w[BR_LTCA_MAX_GRID]; /* p->n <= strips x cells <= BR_LTCA_MAX_GRID */
     for (int k = 0; k < 3; k++) {
         pair_set *p = &x->p[k];
         if (!p->ok) continue;
@@ -327,9 +342,8 @@ static double torque_resid(double D, void *u)
    C_PP u = lever1_P and C_PP v = (delta lever1)_P; returns sum lever2 u and sum lever2 v */
 static int linear_torque(ltca_ctx *x, pair_set *p, double *su, double *sv)
 {
-    static int P[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
-    static double wu[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS], wv[BR_LTCA_MAX_STRIPS * BR_LTCA_MAX_CELLS];
-    int np = 0;
+    int *P = x->P2, np = 0;
+    double *wu = x->wu, *wv = x->wv;
     *su = *sv = 0;
     for (int i = 0; i < p->n; i++) if (p->F[i] > 0) P[np++] = i;
     if (!np) return 0;
@@ -487,6 +501,7 @@ static int ctx_init(ltca_ctx *x, const br_gearset *gs, const br_ltca_opts *o)
     br_tooth_beam_init(&x->beam[BR_PINION], b->ham1 + b->hfm1, b->smn1 + 2 * b->hfm1 * tan(an),
                        fmax(b->smn1 - 2 * b->ham1 * tan(an), 0.1 * b->m_mn), an, d->E_mod_MPa, d->nu, lam);
     size_t nc = (size_t)o->n_strips * o->n_cells;
+    scratch_init(x, nc);
     for (int k = 0; k < 3; k++) {
         x->p[k].c = br_malloc(nc, sizeof(cell), "LTCA cells");
         x->p[k].W = br_malloc((size_t)o->n_strips, sizeof(double), "LTCA strips");
@@ -502,6 +517,7 @@ static void ctx_free(ltca_ctx *x)
 {
     for (int k = 0; k < 3; k++) { free(x->p[k].c); free(x->p[k].W); free(x->p[k].F); free(x->p[k].Cc); free(x->p[k].stamp); }
     free(x->C); free(x->rhs); free(x->act);
+    free(x->cand); free(x->P); free(x->P2); free(x->viol); free(x->excess); free(x->wu); free(x->wv);
 }
 
 /* summary figures over the positions and the marking-compound pattern */
@@ -573,6 +589,8 @@ int br_ltca_strip_hertz(double R, double q, double len, double Es, int n, double
     /* no bending: a zero-compliance beam table and kernel */
     br_tooth_beam_init(&x.beam[0], 1, 1, 1, 0, 1e300, 0.3, 1);
     x.beam[1] = x.beam[0];
+    if (n < 1) return -1;
+    scratch_init(&x, (size_t)n);
     cell *c = br_calloc((size_t)n, sizeof *c, "Hertz strip cells");
     double *w = br_malloc((size_t)n, sizeof(double), "Hertz strip cells"), *F = br_calloc((size_t)n, sizeof(double), "Hertz strip cells");
     int rc = 0;

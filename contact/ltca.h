@@ -64,7 +64,8 @@ void br_ltca_free(br_ltca_result *r);
 /* The contact model alone on one strip (for the Hertz check): a line contact of two cylinders
    with relative radius R (mm) and line load q (N/mm) over a strip of length len (mm), composite
    modulus Es, discretised in n cells across a window of half-width W (mm), refined until the
-   loaded zone spans >= 7 cells. Returns the half-width and peak pressure found. */
+   loaded zone spans >= 7 cells. Returns the half-width and peak pressure found (0), or -1 (n < 1,
+   or the solver failed). */
 int br_ltca_strip_hertz(double R, double q, double len, double Es, int n, double W, double *half_width,
                         double *p_max);
 
