@@ -1,17 +1,7 @@
 #!/usr/bin/env bash
 # End-to-end: `bevelrig design` and `bevelrig flank` on the embedded scenes; exit statuses and
 # messages for bad input; settings pasted back into a scene reproduce the same flanks.
-set -u
-BIN=$1; SRC=$2
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fail=0; pass=0
-ok()   { pass=$((pass+1)); }
-bad()  { echo "FAIL: $*"; fail=$((fail+1)); }
-expect_status() { # want cmd...
-  local want=$1; shift
-  "$@" >"$T/out" 2>"$T/err"; local got=$?
-  if [ "$got" = "$want" ]; then ok; else bad "exit $got (want $want): $* : $(head -c 300 "$T/err")"; fi
-}
+. "$(dirname "$0")/lib_cli.sh" "$@"
 
 # every scene designs, JSON carries the contract keys
 for s in hypoid-8x39 takeda-19x24 spiral-bevel; do
@@ -63,5 +53,4 @@ expect_status 0 "$BIN" flank "$T/pasted.ini" --member gear --grid 9x5
 awk -F, 'NR==FNR { a[FNR]=$0; next } FNR>1 { split(a[FNR], x, ","); for (i=3;i<=5;i++) { d=$i-x[i]; if (d<0) d=-d; if (d>1e-7) bad++ } }
          END { exit bad }' "$T/a.csv" "$T/out" || bad "pasted settings give another flank"
 
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish

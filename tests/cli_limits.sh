@@ -3,14 +3,7 @@
 # allocated, and an allocation that fails anyway is reported (exit 2, "out of memory: cannot
 # allocate N for WHAT"), never a crash. The out-of-memory case runs under `ulimit -v`, which
 # AddressSanitizer's shadow memory (and a valgrind wrapper) does not allow: it is skipped there.
-set -u
-BIN=$1; SRC=$2
-S=$SRC/scenes/hypoid-8x39.ini
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fail=0; pass=0
-ok()  { pass=$((pass+1)); }
-bad() { echo "FAIL: $*"; fail=$((fail+1)); }
-run() { "$@" >"$T/stdout" 2>"$T/stderr"; echo $?; }
+. "$(dirname "$0")/lib_cli.sh" "$@"
 status() { [ "$2" = "$1" ] && ok || bad "$CASE: exit $2 (want $1): $(head -c 300 "$T/stderr")"; }
 says() { grep -qF -- "$1" "$T/stderr" && ok || bad "$CASE: message lacks '$1': $(head -c 400 "$T/stderr")"; }
 BIG=(--set pinion.teeth=199 --set gear.teeth=400)
@@ -39,5 +32,4 @@ else
   says "for the revolution samples"
   [ -s "$T/stdout" ] && bad "$CASE: output written" || ok
 fi
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish

@@ -1,13 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end: `bevelrig ltca` JSON contract and `bevelrig align` round trip from its own output.
-set -u
-BIN=$1; SRC=$2; S=$SRC/scenes/hypoid-8x39.ini
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fail=0; pass=0
-ok()  { pass=$((pass+1)); }
-bad() { echo "FAIL: $*"; fail=$((fail+1)); }
-expect_status() { local want=$1; shift; "$@" >"$T/out" 2>"$T/err"; local got=$?
-  if [ "$got" = "$want" ]; then ok; else bad "exit $got (want $want): $* : $(head -c 300 "$T/err")"; fi; }
+. "$(dirname "$0")/lib_cli.sh" "$@"
 
 expect_status 0 "$BIN" ltca "$S" --torque 20 --dV 0.05 --dH -0.03 --positions 11 --json
 cp "$T/out" "$T/lt.json"
@@ -29,5 +22,4 @@ printf 's1,s2,value\n0.1,0.1,1\n0.1,0.2,x\n' > "$T/bad.csv"
 expect_status 2 "$BIN" align "$S" --pattern "$T/bad.csv"
 grep -q "bad.csv:3:" "$T/err" || bad "CSV message lacks FILE:LINE: $(cat "$T/err")"
 expect_status 2 "$BIN" align "$S" --pattern "$T/missing.json"
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish

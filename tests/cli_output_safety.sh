@@ -6,14 +6,7 @@
 # is an input error (exit 2) whose message names the path, found before any work is done; a
 # symlink's target is replaced and the link kept; an existing file keeps its mode, a new one
 # follows the umask; SIGTERM during a write removes the temporary; a FIFO is written in place.
-set -u
-BIN=$1; SRC=$2
-S=$SRC/scenes/hypoid-8x39.ini
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fail=0; pass=0
-ok()  { pass=$((pass+1)); }
-bad() { echo "FAIL: $*"; fail=$((fail+1)); }
-run() { "$@" >"$T/stdout" 2>"$T/stderr"; echo $?; }
+. "$(dirname "$0")/lib_cli.sh" "$@"
 
 O=$T/out             # the output folder: holds only the files a case names
 mkdir "$O"
@@ -177,5 +170,4 @@ FIFO_DIR=$(mktemp -d); mkfifo "$FIFO_DIR/fifo"
 wait
 if [ -p "$FIFO_DIR/fifo" ] && [ "$(wc -l < "$FIFO_DIR/got")" = 17 ]; then pass=$((pass+1)); else echo "FAIL: --out FIFO replaced or not written"; fail=$((fail+1)); fi
 rm -rf "$FIFO_DIR"
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish

@@ -1,13 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end: `bevelrig tca` and `bevelrig plan`: JSON keys of the contract, CSV columns, exit statuses.
-set -u
-BIN=$1; SRC=$2; S=$SRC/scenes/hypoid-8x39.ini
-T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
-fail=0; pass=0
-ok()  { pass=$((pass+1)); }
-bad() { echo "FAIL: $*"; fail=$((fail+1)); }
-expect_status() { local want=$1; shift; "$@" >"$T/out" 2>"$T/err"; local got=$?
-  if [ "$got" = "$want" ]; then ok; else bad "exit $got (want $want): $* : $(head -c 300 "$T/err")"; fi; }
+. "$(dirname "$0")/lib_cli.sh" "$@"
 has_keys() { for k in "$@"; do grep -q "\"$k\":" "$T/out" || bad "JSON key $k missing"; done; }
 
 expect_status 0 "$BIN" tca "$S" --json
@@ -42,5 +35,4 @@ grep -q "not reached" "$T/err" || bad "unreachable target message: $(cat "$T/err
 expect_status 2 "$BIN" plan "$S" --target 1.5,0.5
 expect_status 2 "$BIN" plan "$S" --path grid:0x3
 
-echo "$pass passed, $fail failed"
-[ "$fail" = 0 ]
+finish
