@@ -123,7 +123,7 @@ static cJSON *ltca_json(const br_ltca_result *r, int n_mesh, const br_ltca_opts 
     for (int m = 0; m < n_mesh; m++)
         for (int i = 0; i < r[m].n - 1; i++) x[k++] = r[m].pos[i].te;
     cJSON *h = cJSON_AddObjectToObject(root, "harmonics");
-    if (x && br_orders(x, k - (k & 1), bins, 3, amp) == 0) {
+    if (br_orders(x, k - (k & 1), bins, 3, amp) == 0) {
         cJSON_AddNumberToObject(h, "h1_arcsec", amp[0] / BR_ARCSEC);
         cJSON_AddNumberToObject(h, "h2_arcsec", amp[1] / BR_ARCSEC);
         cJSON_AddNumberToObject(h, "h3_arcsec", amp[2] / BR_ARCSEC);

@@ -199,6 +199,8 @@ static void add_revolution(cJSON *root, const br_rev_result *v, int z2, int hunt
     cJSON_AddStringToObject(root, "span", hunting ? "hunting" : "revolution");
     cJSON_AddNumberToObject(root, "meshes", v->n_mesh);
     cJSON_AddNumberToObject(root, "gear_revolutions", v->revs);
+    cJSON_AddNumberToObject(root, "revolution_edge_samples", v->n_edge);
+    cJSON_AddNumberToObject(root, "revolution_extrapolated_samples", v->n_extrap);
     cJSON *pt = cJSON_AddArrayToObject(root, "per_tooth");
     for (int t = 0; t < z2; t++) {
         cJSON *o = cJSON_CreateObject();
@@ -265,6 +267,8 @@ static void print_rev_summary(const br_rev_result *v, int z2)
     printf("%s TE peak-to-peak %.4f arcsec over %d meshes; mesh orders %.4f %.4f %.4f arcsec\n",
            v->revs > 1 ? "hunting-cycle" : "revolution", v->te_pp / BR_ARCSEC, v->n_mesh, v->h[0] / BR_ARCSEC,
            v->h[1] / BR_ARCSEC, v->h[2] / BR_ARCSEC);
+    printf("%d of %d samples in edge contact\n", v->n_edge, v->n);
+    if (v->n_extrap) fprintf(stderr, "bevelrig tca: warning (%d samples of the revolution): %s\n", v->n_extrap, BR_EXTRAP_WARNING);
     printf("per gear tooth TE p-p (arcsec):");
     for (int t = 0; t < z2; t++) printf("%s%d:%.3f", t % 8 ? " " : "\n ", t + 1, v->tooth_pp[t] / BR_ARCSEC);
     printf("\n");

@@ -24,6 +24,11 @@ void br_gap_init(br_gap *g, const br_gearset *gs, int side, const br_misalign *m
 }
 
 static int mod_pos(long a, int z) { long r = a % z; return (int)(r < 0 ? r + z : r); }
+int br_gap_point_extrapolated(const br_gap *g, const br_gap_point *c)
+{
+    return !br_flank_cell_valid(g->gf, c->s1, c->s2) || !br_flank_cell_valid(g->pf, c->p1, c->p2);
+}
+
 int br_gap_gear_tooth(const br_gap *g, int k) { return mod_pos((long)g->base + k, g->gs->a.z2) + 1; }
 int br_gap_pinion_tooth(const br_gap *g, int k) { return mod_pos((long)g->base + k, g->gs->a.z1) + 1; }
 

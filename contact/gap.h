@@ -36,6 +36,10 @@ typedef struct br_gap_point {
     double chain[2];/* the smooth search's minimum (warm start of the next position) */
 } br_gap_point;
 
+/* Does the contact lie in a cell with an invalid node (fillet, undercut, unsolved) of the gear or
+   the pinion flank, that is on the extrapolated surface rather than the real flank? */
+int br_gap_point_extrapolated(const br_gap *g, const br_gap_point *c);
+
 /* Teeth (1-based) of pair k: gear (base + k) mod z2 + 1, pinion (base + k) mod z1 + 1. */
 int br_gap_gear_tooth(const br_gap *g, int k);
 int br_gap_pinion_tooth(const br_gap *g, int k);

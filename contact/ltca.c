@@ -46,16 +46,14 @@ typedef struct ltca_ctx {
     double *C, *rhs;       /* scratch for the active set (n_a^2, n_a) */
     int *act;
     int cap;
-    /* per-run scratch of the active-set solver, (n_scr) each, n_scr the cells of one pair: no
+    /* per-run scratch of the active-set solver, one entry per cell of a pair (strips x cells): no
        static buffers, so runs may go on in several threads */
     int *cand, *P, *P2, *viol;
     double *excess, *wu, *wv;
-    size_t n_scr;
 } ltca_ctx;
 
 static void scratch_init(ltca_ctx *x, size_t n)
 {
-    x->n_scr = n;
     x->cand = br_malloc(n, sizeof(int), "LTCA scratch");
     x->P = br_malloc(n, sizeof(int), "LTCA scratch");
     x->P2 = br_malloc(n, sizeof(int), "LTCA scratch");
@@ -110,15 +108,14 @@ static int cholesky_solve(int n, double *A, double *b)
     return 0;
 }
 
-static int grow(ltca_ctx *x, int n)
+static void grow(ltca_ctx *x, int n)
 {
-    if (n <= x->cap) return 0;
+    if (n <= x->cap) return;
     free(x->C); free(x->rhs); free(x->act);
     x->cap = n;
     x->C = br_malloc((size_t)n * n, sizeof(double), "the LTCA influence matrix");
     x->rhs = br_malloc((size_t)n, sizeof(double), "the LTCA system");
     x->act = br_malloc((size_t)n, sizeof(int), "the LTCA active set");
-    return 0;
 }
 
 /* Love's coefficients of unequal cells differ slightly: use the symmetric part everywhere */
@@ -165,7 +162,7 @@ static int lcp(ltca_ctx *x, const cell *c, const ccache *cache, int n, const dou
         if (w[i] > 0) cand[nc++] = i; else F[i] = 0;
     }
     if (!nc) return 0;
-    if (grow(x, nc)) return -1;
+    grow(x, nc);
     double *z = x->rhs;
     int start_free = 1;
     for (int k = 0; k < nc; k++) start_free &= !(F[cand[k]] > 0);
@@ -347,7 +344,7 @@ static int linear_torque(ltca_ctx *x, pair_set *p, double *su, double *sv)
     *su = *sv = 0;
     for (int i = 0; i < p->n; i++) if (p->F[i] > 0) P[np++] = i;
     if (!np) return 0;
-    if (grow(x, np)) return -1;
+    grow(x, np);
     ccache kc = {p->Cc, p->stamp, p->build, p->ncap};
     for (int i = 0; i < p->n; i++) { wu[i] = p->c[i].lever1; wv[i] = p->c[i].delta * p->c[i].lever1; }
     double *z = br_malloc((size_t)np, sizeof(double), "the LTCA solution");
@@ -486,7 +483,7 @@ static int one_position(ltca_ctx *x, br_ltca_result *r, int i)
     return 0;
 }
 
-static int ctx_init(ltca_ctx *x, const br_gearset *gs, const br_ltca_opts *o)
+static void ctx_init(ltca_ctx *x, const br_gearset *gs, const br_ltca_opts *o)
 {
     memset(x, 0, sizeof *x);
     x->gs = gs; x->o = o;
@@ -510,7 +507,6 @@ static int ctx_init(ltca_ctx *x, const br_gearset *gs, const br_ltca_opts *o)
         x->p[k].Cc = br_malloc(nc * nc, sizeof(double), "the LTCA cell matrix");
         x->p[k].stamp = br_calloc(nc * nc, sizeof(unsigned), "the LTCA cell matrix");
     }
-    return 0;
 }
 
 static void ctx_free(ltca_ctx *x)
@@ -547,16 +543,19 @@ int br_ltca_run(const br_gearset *gs, const br_ltca_opts *o, br_ltca_result *r)
     memset(r, 0, sizeof *r);
     if (o->n_pos < 3 || o->n_pos > BR_LTCA_MAX_POS || o->n_strips < 3 || o->n_strips > BR_LTCA_MAX_STRIPS ||
         o->n_cells < 3 || o->n_cells > BR_LTCA_MAX_CELLS || o->n_strips * o->n_cells > BR_LTCA_MAX_GRID ||
+        o->pattern_n1 < 1 || o->pattern_n2 < 1 || o->pattern_n1 > 1000 || o->pattern_n2 > 1000 ||
         !(o->torque_gear >= 0) || !gs->side[o->side].built) {
         snprintf(r->warning, sizeof r->warning, "expected positions in [3, %d], strips in [3, %d], cells in [3, %d] with "
-                 "strips x cells <= %d, a torque >= 0 and the side built; got %d, %d, %d, %g N mm",
-                 BR_LTCA_MAX_POS, BR_LTCA_MAX_STRIPS, BR_LTCA_MAX_CELLS, BR_LTCA_MAX_GRID, o->n_pos, o->n_strips,
-                 o->n_cells, o->torque_gear);
+                 "strips x cells <= %d, pattern cells in [1, 1000], a torque >= 0 and the side built; got %d, %d, %d, "
+                 "%d x %d, %g N mm", BR_LTCA_MAX_POS, BR_LTCA_MAX_STRIPS, BR_LTCA_MAX_CELLS, BR_LTCA_MAX_GRID, o->n_pos,
+                 o->n_strips, o->n_cells, o->pattern_n1, o->pattern_n2, o->torque_gear);
         return 2;
     }
     ltca_ctx *x = br_malloc(1, sizeof *x, "the LTCA workspace");
-    int rc = ctx_init(x, gs, o) || br_pattern_alloc(&r->pressure, o->pattern_n1, o->pattern_n2) ||
-             br_pattern_alloc(&r->marking, o->pattern_n1, o->pattern_n2) ? 3 : 0;
+    ctx_init(x, gs, o);
+    br_pattern_alloc(&r->pressure, o->pattern_n1, o->pattern_n2); /* sizes checked above */
+    br_pattern_alloc(&r->marking, o->pattern_n1, o->pattern_n2);
+    int rc = 0;
     for (long c = 0; !rc && c < (long)o->pattern_n1 * o->pattern_n2; c++) r->pressure.gap_um[c] = 0;
     if (!rc && o->cells_csv && o->base == 0)
         fprintf(o->cells_csv, "position,phi1_deg,pair,gear_tooth,s1,s2,load_N,pressure_MPa\n");

@@ -60,6 +60,7 @@ static int sample_meshes(const br_gearset *gs, const br_rev_opts *o, br_rev_resu
             s->gear_tooth = br_gap_gear_tooth(&g, s->pair);
             s->pinion_tooth = br_gap_pinion_tooth(&g, s->pair);
             r->n_edge += s->c.edge != BR_EDGE_NONE;
+            r->n_extrap += br_gap_point_extrapolated(&g, &s->c);
         }
     }
     return 0;

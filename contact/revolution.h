@@ -36,7 +36,7 @@ typedef struct br_rev_result {
     double revs;            /* gear revolutions sampled */
     double h[3];            /* mesh-order harmonics 1..3, 0-to-peak, rad */
     double side_lo[BR_REV_SIDEBANDS], side_hi[BR_REV_SIDEBANDS]; /* first-order sidebands z2 -+ m per rev */
-    int n_edge, warnings;
+    int n_edge, n_extrap;   /* samples in edge contact; on an extrapolated flank zone (tca.h BR_EXTRAP_WARNING) */
     char err[240];          /* why the run was refused (return 2) */
 } br_rev_result;
 

@@ -120,10 +120,9 @@ static int sample_cycle(const br_gap *g, const br_tca_opts *o, br_tca_result *r)
         s->te = -g->m21 * s->c.delta;
         s->edge = s->c.edge;
         r->n_edge += s->c.edge != BR_EDGE_NONE;
-        if (!br_flank_cell_valid(g->gf, s->c.s1, s->c.s2) || !br_flank_cell_valid(g->pf, s->c.p1, s->c.p2)) {
+        if (br_gap_point_extrapolated(g, &s->c)) {
             r->n_extrap++;
-            warn(r, "contact on an extrapolated part of a flank (fillet, undercut or unsolved nodes): "
-                    "the result there is not the real flank's");
+            warn(r, BR_EXTRAP_WARNING);
         }
     }
     return found;

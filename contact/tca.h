@@ -8,6 +8,8 @@
 
 #define BR_DELTA_MARK 0.00635 /* elastic approach for contact ellipses and patterns, mm */
 #define BR_TCA_MAX_POS 4001
+#define BR_EXTRAP_WARNING "contact on an extrapolated part of a flank (fillet, undercut or unsolved nodes): " \
+                          "the result there is not the real flank's"
 
 typedef struct br_tca_opts {
     int side;            /* BR_DRIVE | BR_COAST */
@@ -51,7 +53,7 @@ typedef struct br_tca_result {
     br_gap_point centre;       /* contact centre (§4.7) */
     int centre_edge;
     int n_edge;                /* samples in edge contact */
-    int n_extrap;              /* samples whose contact lies in a cell with an invalid node (fillet, undercut,
+    int n_extrap;              /* (BR_EXTRAP_WARNING) */              /* samples whose contact lies in a cell with an invalid node (fillet, undercut,
                                   unsolved): an extrapolated surface, not the real flank (a warning) */
     int warnings;              /* counted numerical warnings (a pair without contact, ...) */
     char warning[256];         /* the first warning */

@@ -33,6 +33,7 @@ typedef struct br_pipe {
     char err[BR_ERR_MAX];
     double te_pp;          /* unloaded TE p-p, rad */
     int line_contact;
+    int n_edge;            /* TCA samples in edge contact */
     int n_extrap;          /* TCA samples in contact on an extrapolated flank zone (a warning) */
     int inv_status;        /* BR_INV_* when the inverse ran, else -1 */
     double ltca_te_pp;     /* rad, NAN when the loaded TCA failed */
@@ -64,6 +65,7 @@ static void br_pipe_analyse(const br_gearset *gs, const br_pipe_opts *po, br_pip
     p->te_pp = tr.te_pp;
     p->line_contact = tr.line_contact;
     p->n_extrap = tr.n_extrap;
+    p->n_edge = tr.n_edge;
     if (tr.n_extrap) ENSURE(tr.warnings > 0 && strstr(tr.warning, "extrapolated"));
     br_backlash_lin bl;
     ENSURE(br_backlash_linear(gs, &bl) == 0 && isfinite(bl.cV) && isfinite(bl.cH) && isfinite(bl.cJ));

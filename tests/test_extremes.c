@@ -53,28 +53,32 @@ static void test_easeoff(void)
     run("ease-off 1000 / 1000 / -1000 um", neg, 3, &o, &pl);
 }
 
-/* dV, dH at the CLI's bounds and at the edge where contact is lost: a result or "no contact" */
+/* dV, dH at the CLI's bounds, and at the edge of contact: the dV where the path of contact first
+   reaches an edge of a flank (bisected), with a valid result on both sides of it */
 static void test_misalignment_edge(void)
 {
     br_pipe_opts o = br_pipe_default_opts();
     br_pipe p;
-    double lo = 0, hi = 5; /* +dV: contact at 0; find where it is lost, if it is */
-    o.mis.dV = hi;
-    run("dV = +5 mm (the CLI bound)", NULL, 0, &o, &p);
-    if (p.failed == BR_PIPE_TCA) {
-        for (int it = 0; it < 10; it++) {
-            o.mis.dV = 0.5 * (lo + hi);
-            br_pipe_run(g_scene, NULL, 0, &o, &p);
-            if (p.failed == BR_PIPE_TCA) hi = o.mis.dV; else lo = o.mis.dV;
-        }
-        printf("  contact is lost between dV = %.4f and %.4f mm\n", lo, hi);
-        o.mis.dV = lo;
-        run("dV just inside the edge of contact", NULL, 0, &o, &p);
-        ENSURE(p.failed == BR_PIPE_OK || p.failed == BR_PIPE_LTCA);
-        o.mis.dV = hi;
-        run("dV just outside the edge of contact", NULL, 0, &o, &p);
-        ENSURE(p.failed == BR_PIPE_TCA);
+    run("dV 0", NULL, 0, &o, &p);
+    ENSURE(p.failed == BR_PIPE_OK && p.n_edge == 0);
+    o.mis.dV = 5;
+    run("dV +5 mm (the CLI bound)", NULL, 0, &o, &p);
+    ENSURE(p.failed == BR_PIPE_OK && p.n_edge > 0); /* 5 mm more offset drives the contact to an edge */
+    double lo = 0, hi = 5;
+    for (int it = 0; it < 12; it++) {
+        o.mis.dV = 0.5 * (lo + hi);
+        br_pipe_run(g_scene, NULL, 0, &o, &p);
+        ENSURE(p.failed == BR_PIPE_OK || p.failed == BR_PIPE_TCA);
+        if (p.failed == BR_PIPE_OK && p.n_edge == 0) lo = o.mis.dV; else hi = o.mis.dV;
     }
+    printf("  edge contact starts between dV = %.4f and %.4f mm\n", lo, hi);
+    ENSURE(hi - lo < 5e-3);
+    o.mis.dV = lo;
+    run("dV just before edge contact", NULL, 0, &o, &p);
+    ENSURE(p.failed == BR_PIPE_OK && p.n_edge == 0);
+    o.mis.dV = hi;
+    run("dV just into edge contact", NULL, 0, &o, &p);
+    ENSURE(p.failed == BR_PIPE_OK && p.n_edge > 0);
     const double edges[][2] = {{-5, 0}, {0, 5}, {0, -5}, {5, 5}, {-5, -5}, {0.3, -0.3}};
     for (size_t k = 0; k < sizeof edges / sizeof *edges; k++) {
         char what[64];
