@@ -17,7 +17,8 @@ static void align_help(FILE *fp)
             "FILE: JSON with a pattern object {n_s1, n_s2, values} (values s1-major), as `bevelrig ltca\n"
             "--json` writes it (its marking_pattern is used, else its pattern with its torque), or CSV\n"
             "with the header s1,s2,value on the cell centres s1 = (i + 0.5)/n_s1, s2 = (j + 0.5)/n_s2,\n"
-            "s1-major (docs/patterns.md). Values are weights >= 0 (marking depth or pressure). --torque: fit loaded-contact pressure patterns at that gear torque (slower).\n");
+            "s1-major (docs/patterns.md). Values are weights >= 0 (marking depth or pressure).\n"
+            "--torque: fit loaded-contact pressure patterns at that gear torque (slower).\n");
 }
 
 int br_cmd_align(int argc, char **argv)

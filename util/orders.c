@@ -16,7 +16,7 @@ int br_orders(const double *x, int n, const int *bins, int nb, double *amp)
     kiss_fft_scalar *in = br_malloc((size_t)n, sizeof *in, "the FFT input");
     kiss_fft_cpx *out = br_malloc((size_t)n / 2 + 1, sizeof *out, "the FFT output");
     int rc = -1;
-    if (cfg && in && out) {
+    if (cfg) { /* NULL only if the plan's size query and the plan disagreed */
         double mean = 0;
         for (int i = 0; i < n; i++) mean += x[i] / n;
         double scale = 0; /* scale to O(1) so that float keeps its 7 digits */
